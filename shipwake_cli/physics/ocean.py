@@ -299,9 +299,7 @@ class TileFields:
 
     def j_minus(self) -> np.ndarray:
         """Smaller eigenvalue of the (symmetric) Jacobian matrix, J-."""
-        mean = 0.5 * (self.jxx + self.jyy)
-        half_diff = 0.5 * (self.jxx - self.jyy)
-        return mean - np.sqrt(half_diff * half_diff + self.jxy * self.jxy)
+        return _j_minus(self.jxx, self.jyy, self.jxy)
 
     def normals(self) -> np.ndarray:
         """Unit normals of the displaced tile surface, (N, N, 3) float32 (x, y, z up)."""
@@ -312,6 +310,13 @@ class TileFields:
     def foam(self, threshold: float = FOAM_THRESHOLD, fade: float = FOAM_FADE) -> np.ndarray:
         """Foam 0..1 from J- (:func:`foam_from_j_minus`), (N, N) float32."""
         return foam_from_j_minus(self.j_minus(), threshold, fade)
+
+
+def _j_minus(jxx: np.ndarray, jyy: np.ndarray, jxy: np.ndarray) -> np.ndarray:
+    """Smaller eigenvalue of the symmetric matrix [[jxx, jxy], [jxy, jyy]]."""
+    mean = 0.5 * (jxx + jyy)
+    half_diff = 0.5 * (jxx - jyy)
+    return mean - np.sqrt(half_diff * half_diff + jxy * jxy)
 
 
 def _flat_fields(n: int, cell_m: float) -> TileFields:
@@ -398,7 +403,11 @@ class OceanTile:
         return self._sum * cos_t + self._diff * sin_t
 
     def fields(
-        self, t_s: float, max_wavenumber_rad_m: float | None = None, workers: int = -1
+        self,
+        t_s: float,
+        max_wavenumber_rad_m: float | None = None,
+        workers: int = -1,
+        spectrum: np.ndarray | None = None,
     ) -> TileFields:
         """The tile at time ``t_s`` (s): one batched real inverse FFT of all fields.
 
@@ -406,17 +415,41 @@ class OceanTile:
             coarser sampling); None keeps the whole band.
         workers : threads for scipy.fft (-1: all cores). The result does not
             depend on it.
+        spectrum : :meth:`spectrum_at` of ``t_s`` if the caller has it already.
         """
         if self.h0 is None:
             return _flat_fields(self.cells, self.cell_m)
-        h_t = self.spectrum_at(t_s)
+        rows = tuple(range(len(self._multipliers)))
+        out = self.transform(t_s, rows, max_wavenumber_rad_m, workers, spectrum)
+        return _assemble(out, self.cells, self.cell_m)
+
+    def transform(
+        self,
+        t_s: float,
+        rows: tuple[int, ...],
+        max_wavenumber_rad_m: float | None = None,
+        workers: int = -1,
+        spectrum: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """Some of the tile's fields at ``t_s``: (len(rows), N, N) float32.
+
+        rows : which of :func:`_multipliers`' factors to transform (0 is the
+            height); each costs one inverse FFT, and a row's values are the
+            same bits whichever other rows are transformed with it.
+        spectrum : :meth:`spectrum_at` of ``t_s`` if the caller has it already.
+        """
+        if self.h0 is None:
+            raise ValueError("a flat tile has no spectrum to transform")
+        h_t = self.spectrum_at(t_s) if spectrum is None else spectrum
         if max_wavenumber_rad_m is not None:
             h_t = np.where(self._k < max_wavenumber_rad_m, h_t, np.complex64(0))
-        batch = self._multipliers * h_t[None]
+        batch = np.empty((len(rows), *h_t.shape), np.complex64)
+        for i, row in enumerate(rows):
+            np.multiply(self._multipliers[row], h_t, out=batch[i])
         out = scipy.fft.irfft2(
             batch, s=(self.cells, self.cells), axes=(-2, -1), norm="forward", workers=workers
         )
-        return _assemble(out.astype(np.float32, copy=False), self.cells, self.cell_m)
+        return out.astype(np.float32, copy=False)
 
 
 def _frame_frequencies(k: np.ndarray, params: OceanParams) -> np.ndarray:
@@ -497,24 +530,66 @@ def sample_periodic(
 
     stack : (F, N, N) float32 tile fields indexed [iy, ix] (tile at world origin)
     cell_m : tile cell, m; x_m : (nx,) and y_m : (ny,) world coordinates, m
-    Returns (F, ny, nx) float32 by separable periodic Catmull-Rom interpolation.
+    Returns (F, ny, nx) float32 by separable periodic Catmull-Rom interpolation:
+    along x, then along y, each value the float32 sum
+    ``((v0 w0 + v1 w1) + v2 w2) + v3 w3`` of its four taps.
     """
     n = stack.shape[-1]
     cols, wx = _cubic_taps(np.asarray(x_m) / cell_m, n)
     rows, wy = _cubic_taps(np.asarray(y_m) / cell_m, n)
-    along_x = np.take(stack, cols[:, 0], axis=2)
-    along_x *= wx[:, 0]
-    for tap in range(1, 4):
-        along_x += np.take(stack, cols[:, tap], axis=2) * wx[:, tap]
-    out = np.take(along_x, rows[:, 0], axis=1)
-    out *= wy[:, 0, None]
-    for tap in range(1, 4):
-        out += np.take(along_x, rows[:, tap], axis=1) * wy[:, tap, None]
+    out = np.empty((stack.shape[0], len(rows), len(cols)), np.float32)
+    for f in range(stack.shape[0]):  # one field at a time, in blocks of rows: cache-sized work
+        along_x = _taps_along(stack[f], cols, wx, axis=1)
+        out[f] = _taps_along(along_x, rows, wy, axis=0)
     return out
 
 
+_TAP_BLOCK = 32
+"""Rows per block in :func:`_taps_along` (about 32 rows of a few thousand float32 fit in L2)."""
+
+
+def _taps_along(field: np.ndarray, index: np.ndarray, weights: np.ndarray, axis: int) -> np.ndarray:
+    """Four-tap weighted sum of a (rows, cols) float32 field along ``axis``, block by block."""
+    shape = list(field.shape)
+    shape[axis] = len(index)
+    out = np.empty(shape, np.float32)
+    tmp = np.empty((_TAP_BLOCK, shape[1]), np.float32)
+    for r0 in range(0, shape[0], _TAP_BLOCK):
+        r1 = min(shape[0], r0 + _TAP_BLOCK)
+        o, b = out[r0:r1], tmp[: r1 - r0]
+        if axis == 1:
+            src, taps, w = field[r0:r1], index, weights
+        else:
+            src, taps, w = field, index[r0:r1], weights[r0:r1, :, None]
+        np.take(src, taps[:, 0], axis=axis, out=o)
+        o *= w[:, 0]
+        for tap in range(1, 4):
+            np.take(src, taps[:, tap], axis=axis, out=b)
+            b *= w[:, tap]
+            o += b
+    return out
+
+
+def grid_wavenumber_cut(tile: OceanTile, grid: Grid, antialias: bool = True) -> float | None:
+    """The |k| from which :func:`ocean_on_grid` drops modes for ``grid`` (None: none dropped)."""
+    world_cell = max(abs(grid.cell_m[0]), abs(grid.cell_m[1]))
+    if antialias and world_cell > tile.cell_m * (1.0 + 1e-9):
+        return np.pi / world_cell
+    return None
+
+
+SURFACE_ROWS = (0, 3, 4, 5, 6, 7)
+"""The :func:`_multipliers` rows the world grid needs: height, dx, dy, jxx, jyy, jxy."""
+
+
 def ocean_on_grid(
-    tile: OceanTile, grid: Grid, t_s: float, *, antialias: bool = True
+    tile: OceanTile,
+    grid: Grid,
+    t_s: float,
+    *,
+    antialias: bool = True,
+    fields: TileFields | None = None,
+    spectrum: np.ndarray | None = None,
 ) -> OceanFields:
     """The ambient sea at time ``t_s`` (s) on a world grid, seamless across tiles.
 
@@ -523,16 +598,43 @@ def ocean_on_grid(
     ``antialias`` and a world cell coarser than the tile's, modes the grid
     cannot carry (|k| >= pi / world cell) are left out first, instead of
     aliasing into false long waves. Foam is computed from the interpolated J-.
+
+    fields : ``tile.fields(t_s, grid_wavenumber_cut(tile, grid, antialias))``
+        if the caller has it (the same result without transforming again)
+    spectrum : ``tile.spectrum_at(t_s)`` if the caller has it
     """
     if tile.h0 is None:
         zero = np.zeros(grid.shape, dtype=np.float32)
         return OceanFields(zero, zero.copy(), zero.copy(), zero.copy())
-    world_cell = max(abs(grid.cell_m[0]), abs(grid.cell_m[1]))
-    k_cut = None
-    if antialias and world_cell > tile.cell_m * (1.0 + 1e-9):
-        k_cut = np.pi / world_cell
-    f = tile.fields(t_s, max_wavenumber_rad_m=k_cut)
-    stack = np.stack([f.height_m, f.dx_m, f.dy_m, f.j_minus()])
+    if fields is not None:
+        stack = np.stack([fields.height_m, fields.dx_m, fields.dy_m, fields.j_minus()])
+    else:
+        stack = _surface_stack(tile, t_s, grid_wavenumber_cut(tile, grid, antialias), spectrum)
     height, dx, dy, j_minus = sample_periodic(stack, tile.cell_m, grid.x_m(), grid.y_m())
     p = tile.params
     return OceanFields(height, dx, dy, foam_from_j_minus(j_minus, p.foam_threshold, p.foam_fade))
+
+
+def _surface_stack(
+    tile: OceanTile, t_s: float, k_cut: float | None, spectrum: np.ndarray | None
+) -> np.ndarray:
+    """(4, N, N) height, dx, dy, J- of the tile, without the slopes' transforms."""
+    n = tile.cells
+    if len(tile._multipliers) == 3:  # no choppiness: flat displacement, J- = 1
+        height = tile.transform(t_s, (0,), k_cut, spectrum=spectrum)[0]
+        flat = _flat_fields(n, tile.cell_m)
+        return np.stack([height, flat.dx_m, flat.dy_m, flat.j_minus()])
+    out = tile.transform(t_s, SURFACE_ROWS, k_cut, spectrum=spectrum)
+    j_minus = _j_minus(1.0 + out[3], 1.0 + out[4], out[5])
+    return np.stack([out[0], out[1], out[2], j_minus])
+
+
+def ocean_height_on_grid(
+    tile: OceanTile, grid: Grid, t_s: float, *, antialias: bool = True
+) -> np.ndarray:
+    """``ocean_on_grid(...).height_m`` alone, (ny, nx) float32: one inverse FFT, one field."""
+    if tile.h0 is None:
+        return np.zeros(grid.shape, dtype=np.float32)
+    k_cut = grid_wavenumber_cut(tile, grid, antialias)
+    height = tile.transform(t_s, (0,), k_cut)
+    return sample_periodic(height, tile.cell_m, grid.x_m(), grid.y_m())[0]

@@ -10,7 +10,6 @@ from __future__ import annotations
 import numpy as np
 
 from shipwake_cli.frame import Frame, ShipState, SurfaceFields
-from shipwake_cli.physics.ocean import OceanFields
 from shipwake_cli.pipeline.ocean_stage import OceanStage
 from shipwake_cli.pipeline.ships import build_tracks
 from shipwake_cli.pipeline.spray_stage import (
@@ -36,7 +35,8 @@ class FrameComputer:
         self.grid = scenario.domain.grid()
         self.tracks = build_tracks(scenario.ships)
         self.timer = timer or StageTimer()
-        self.ocean = OceanStage(scenario.ocean, scenario.seed)
+        blender = scenario.outputs.exr.enabled and scenario.outputs.exr.layout == "blender"
+        self.ocean = OceanStage(scenario.ocean, scenario.seed, keep_tile=blender)
         self.wake = WakeStage(scenario, self.tracks)
         self.spray: SprayStage | None = None
         if self.parts()["spray"] == SIMULATED:
@@ -75,19 +75,18 @@ class FrameComputer:
             )
         return tuple(states)
 
-    def _ocean_and_waves(self, frame: int) -> tuple[OceanFields, np.ndarray]:
-        t = self.scenario.time.time_s(frame)
-        with self.timer.stage("ocean"):
-            ocean = self.ocean.on_grid(self.grid, t)
+    def _waves(self, frame: int) -> np.ndarray:
         with self.timer.stage("wake"):
-            wake = self.wake.waves_m(self.grid, t)
-        return ocean, wake
+            return self.wake.waves_m(self.grid, self.scenario.time.time_s(frame))
 
     def surface_fields(self, frame: int) -> SurfaceFields:
         """The water surface of ``frame`` (ocean plus ship waves), before spray foam."""
-        ocean, wake = self._ocean_and_waves(frame)
+        t = self.scenario.time.time_s(frame)
+        with self.timer.stage("ocean"):
+            ocean = self.ocean.on_grid(self.grid, t)
+        wake = self._waves(frame)
         with self.timer.stage("wake"):
-            foam = self.wake.foam(self.grid, self.scenario.time.time_s(frame), ocean.foam)
+            foam = self.wake.foam(self.grid, t, ocean.foam)
         return SurfaceFields(
             height=ocean.height_m + wake,
             wake=wake,
@@ -97,9 +96,15 @@ class FrameComputer:
         )
 
     def _height_field(self, frame: int) -> np.ndarray:
-        """The spray's look-back: the height (ocean plus waves) of another frame."""
-        ocean, wake = self._ocean_and_waves(frame)
-        return ocean.height_m + wake
+        """The spray's look-back: the height (ocean plus waves) of another frame.
+
+        The same values as ``surface_fields(frame).height``, without the ocean's
+        displacement and foam nobody looks at (one inverse FFT, not six).
+        """
+        t = self.scenario.time.time_s(frame)
+        with self.timer.stage("ocean"):
+            ocean = self.ocean.height_on_grid(self.grid, t)
+        return ocean + self._waves(frame)
 
     def compute(self, frame: int) -> Frame:
         """Everything for ``frame``."""

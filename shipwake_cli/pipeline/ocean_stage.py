@@ -2,9 +2,19 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from shipwake_cli.frame import OceanTileFields
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics.ocean import OceanFields, OceanParams, OceanTile, ocean_on_grid
+from shipwake_cli.physics.ocean import (
+    OceanFields,
+    OceanParams,
+    OceanTile,
+    TileFields,
+    grid_wavenumber_cut,
+    ocean_height_on_grid,
+    ocean_on_grid,
+)
 from shipwake_cli.scenario.model import OceanSpec
 
 
@@ -37,23 +47,50 @@ def ocean_params(spec: OceanSpec, seed: int) -> OceanParams:
 
 
 class OceanStage:
-    """The ambient sea of one scenario: the tile's spectrum is drawn once, evaluated per frame."""
+    """The ambient sea of one scenario: the tile's spectrum is drawn once, evaluated per frame.
 
-    def __init__(self, spec: OceanSpec, seed: int) -> None:
+    keep_tile : the whole tile is wanted too at every frame time (the Blender
+        layout): the transforms of a frame time are then shared between
+        :meth:`on_grid` and :meth:`tile_fields` (the last time's are kept).
+    """
+
+    def __init__(self, spec: OceanSpec, seed: int, keep_tile: bool = False) -> None:
         self.params = ocean_params(spec, seed)
         self.tile = OceanTile(self.params)
+        self.keep_tile = keep_tile
+        self._last: tuple[float, TileFields] | None = None
+        self._spectrum: tuple[float, np.ndarray] | None = None
 
     @property
     def is_flat(self) -> bool:
         return self.params.is_flat
 
+    def _spectrum_at(self, t_s: float) -> np.ndarray | None:
+        if self.tile.h0 is None:
+            return None
+        if self._spectrum is None or self._spectrum[0] != t_s:
+            self._spectrum = (t_s, self.tile.spectrum_at(t_s))
+        return self._spectrum[1]
+
+    def _full_tile(self, t_s: float) -> TileFields:
+        """Every tile field at ``t_s``, whole band (kept for the same time's next call)."""
+        if self._last is None or self._last[0] != t_s:
+            self._last = (t_s, self.tile.fields(t_s, spectrum=self._spectrum_at(t_s)))
+        return self._last[1]
+
     def on_grid(self, grid: Grid, t_s: float) -> OceanFields:
         """Height, displacement and foam of the ambient sea on the world grid at ``t_s``."""
-        return ocean_on_grid(self.tile, grid, t_s)
+        if self.keep_tile and grid_wavenumber_cut(self.tile, grid) is None:
+            return ocean_on_grid(self.tile, grid, t_s, fields=self._full_tile(t_s))
+        return ocean_on_grid(self.tile, grid, t_s, spectrum=self._spectrum_at(t_s))
+
+    def height_on_grid(self, grid: Grid, t_s: float) -> np.ndarray:
+        """The ambient sea's height alone on the world grid (what the spray looks back at)."""
+        return ocean_height_on_grid(self.tile, grid, t_s)
 
     def tile_fields(self, t_s: float) -> OceanTileFields:
         """The whole periodic tile at ``t_s`` (for the Blender-layout bake)."""
-        f = self.tile.fields(t_s)
+        f = self._full_tile(t_s)
         p = self.params
         return OceanTileFields(
             tile_size_m=p.tile_size_m,
