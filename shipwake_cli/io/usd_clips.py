@@ -146,7 +146,8 @@ def stitch(
     tmp = temp_path_for(final.with_suffix(CLIP_SUFFIX))
     temps = [Path(UsdUtils.GenerateClipTopologyName(str(tmp)))]
     temps.append(Path(UsdUtils.GenerateClipManifestName(str(tmp))))
-    with locked(outdir), tracked_temps([track(tmp), *(track(t) for t in temps)]):
+    fresh = temp_path_for(final.with_suffix(CLIP_SUFFIX))
+    with locked(outdir), tracked_temps([track(tmp), track(fresh), *(track(t) for t in temps)]):
         result = Sdf.Layer.New(Sdf.FileFormat.FindByExtension("usdc"), str(tmp))
         paths = [str(outdir / c.rel) for c in ordered]
         if not UsdUtils.StitchClips(result, paths, WORLD, frames[0], frames[-1]):
@@ -155,10 +156,12 @@ def stitch(
         stamp(stage, settings, frames, "stage")
         del stage
         _set_companions(result, stage_rel)
-        result.Save()
+        # Export, not Save: saving the crate StitchClips wrote keeps its token
+        # table, temp names included, so the bytes would differ run to run
+        result.Export(str(fresh))
         for src, dst in zip(temps, finals, strict=True):
             os.replace(src, dst)
-        _export_as(tmp, final)
+        _export_as(fresh, final)
     return [stage_rel, *companion_rels(stage_rel)]
 
 

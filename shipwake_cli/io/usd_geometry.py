@@ -88,8 +88,68 @@ def grid_st(shape: tuple[int, int]) -> np.ndarray:
 
 def surface_points_world(grid: Grid, surface: SurfaceFields) -> np.ndarray:
     """(ny, nx, 3) float64 world positions of the displaced ocean vertices."""
-    x, y = grid.mesh_m()
-    return np.stack([x + surface.dx, y + surface.dy, surface.height.astype(np.float64)], axis=-1)
+    return np.stack(_surface_components(grid, surface), axis=-1)
+
+
+def _surface_components(
+    grid: Grid, surface: SurfaceFields
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """World x, y, z of the displaced vertices: three (ny, nx) float64 arrays."""
+    x = grid.x_m()[None, :] + surface.dx
+    y = grid.y_m()[:, None] + surface.dy
+    return x, y, surface.height.astype(np.float64)
+
+
+def _unit_gradient(a: np.ndarray, axis: int) -> np.ndarray:
+    """``np.gradient(a, axis=axis)`` of a 2-D array (unit spacing), written without its overhead.
+
+    Interior ``(a[k+1] - a[k-1]) / 2``, edges one-sided; the same operations
+    in the same order, so the same bits.
+    """
+    b = np.moveaxis(a, axis, 0)
+    out = np.empty_like(a)
+    o = np.moveaxis(out, axis, 0)
+    if b.shape[0] < 2:
+        raise ValueError("a gradient needs at least 2 points along the axis")
+    np.subtract(b[2:], b[:-2], out=o[1:-1])
+    o[1:-1] /= 2.0
+    np.subtract(b[1], b[0], out=o[0])
+    np.subtract(b[-1], b[-2], out=o[-1])
+    return out
+
+
+def _cross_component(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """``a * b - c * d`` with one temporary."""
+    out = a * b
+    out -= c * d
+    return out
+
+
+def _normal_components(
+    x: np.ndarray, y: np.ndarray, z: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Unit normals (float64 components) of the displaced grid with vertices (x, y, z)."""
+    ax, ay, az = (_unit_gradient(c, 1) for c in (x, y, z))
+    bx, by, bz = (-_unit_gradient(c, 0) for c in (x, y, z))
+    nx = _cross_component(ay, bz, az, by)
+    ny = _cross_component(az, bx, ax, bz)
+    nz = _cross_component(ax, by, ay, bx)
+    length = nx * nx
+    length += ny * ny
+    length += nz * nz
+    np.sqrt(length, out=length)
+    flat = ~(length > 0)
+    if not flat.any():
+        for c in (nx, ny, nz):
+            c /= length
+        return nx, ny, nz
+    length[flat] = 1.0
+    out = []
+    for c, fill in ((nx, 0.0), (ny, 0.0), (nz, 1.0)):
+        c /= length
+        c[flat] = fill
+        out.append(c)
+    return out[0], out[1], out[2]
 
 
 def vertex_normals_world(points_world: np.ndarray) -> np.ndarray:
@@ -98,18 +158,50 @@ def vertex_normals_world(points_world: np.ndarray) -> np.ndarray:
     Tangents along columns (east) and against rows (north): their cross
     product points up for an undisturbed sea.
     """
-    d_col = np.gradient(points_world, axis=1)
-    d_north = -np.gradient(points_world, axis=0)
-    n = np.cross(d_col, d_north)
-    length = np.linalg.norm(n, axis=-1, keepdims=True)
-    n = np.where(length > 0, n / np.where(length > 0, length, 1.0), np.array([0.0, 0.0, 1.0]))
-    return n.astype(np.float32)
+    p = points_world
+    parts = _normal_components(p[..., 0], p[..., 1], p[..., 2])
+    return np.stack(parts, axis=-1).astype(np.float32)
+
+
+def _stage_vectors(
+    components: tuple[np.ndarray, np.ndarray, np.ndarray], up_axis: str
+) -> np.ndarray:
+    """(n, 3) float32 stage vectors from world x, y, z component arrays (any equal shapes)."""
+    x, y, z = components
+    if up_axis not in UP_AXES:
+        raise ValueError(f"up_axis must be one of {UP_AXES}, got {up_axis!r}")
+    out = np.empty((x.size, 3), np.float32)
+    out[:, 0] = x.reshape(-1)
+    if up_axis == "Z":
+        out[:, 1] = y.reshape(-1)
+        out[:, 2] = z.reshape(-1)
+    else:
+        out[:, 1] = z.reshape(-1)
+        np.negative(y.reshape(-1), out=out[:, 2], casting="same_kind")
+    return out
+
+
+def ocean_stage_arrays(
+    grid: Grid, surface: SurfaceFields, up_axis: str
+) -> tuple[np.ndarray, np.ndarray]:
+    """The ocean mesh's points and vertex normals in stage axes: two (ny * nx, 3) float32.
+
+    The same values as ``to_stage(surface_points_world(...))`` and
+    ``to_stage(vertex_normals_world(...))``, without the (ny, nx, 3) float64 temporaries.
+    """
+    x, y, z = _surface_components(grid, surface)
+    points = _stage_vectors((x, y, z), up_axis)
+    normals = [c.astype(np.float32) for c in _normal_components(x, y, z)]
+    return points, _stage_vectors((normals[0], normals[1], normals[2]), up_axis)
 
 
 def extent_of(points: np.ndarray, pad: np.ndarray | float = 0.0) -> np.ndarray:
     """(2, 3) float32 axis-aligned box of (n, 3) points, widened by ``pad`` per point."""
     if len(points) == 0:
         return np.zeros((2, 3), np.float32)
+    if np.ndim(pad) == 0 and float(pad) == 0.0:
+        # min and max are exact, so no float64 copy is needed for the same box
+        return np.stack([points.min(axis=0), points.max(axis=0)]).astype(np.float32)
     p = np.asarray(points, np.float64)
     r = np.asarray(pad, np.float64).reshape(-1, 1) if np.ndim(pad) else float(pad)
     lo = (p - r).min(axis=0)

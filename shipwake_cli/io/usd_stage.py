@@ -234,10 +234,7 @@ class StageAuthor:
     def _author_ocean(self, stage: Usd.Stage, frame: Frame, t: Usd.TimeCode) -> None:
         if frame.grid != self.grid:
             raise ValueError("the ocean grid changed between frames")
-        up = self.settings.up_axis
-        world = geo.surface_points_world(frame.grid, frame.surface)
-        points = geo.to_stage(world.reshape(-1, 3), up)
-        normals = geo.to_stage(geo.vertex_normals_world(world).reshape(-1, 3), up)
+        points, normals = geo.ocean_stage_arrays(frame.grid, frame.surface, self.settings.up_axis)
         mesh = UsdGeom.Mesh(stage.GetPrimAtPath(OCEAN))
         mesh.GetPointsAttr().Set(Vt.Vec3fArray.FromNumpy(points), t)
         mesh.GetNormalsAttr().Set(Vt.Vec3fArray.FromNumpy(normals), t)
