@@ -41,15 +41,14 @@ WORLD_MAPS = ("disp", "foam")
 CHANNELS = ("R", "G", "B", "A")
 
 
+def _half(plane: np.ndarray) -> np.ndarray:
+    return np.ascontiguousarray(plane, dtype=np.float16)
+
+
 def _rgba(r: np.ndarray, g: np.ndarray, b: np.ndarray) -> dict[str, np.ndarray]:
+    """Half-float RGBA planes, A = 1; planes already half and contiguous are used as they are."""
     one = np.ones(r.shape, np.float16)
-    planes = (r, g, b)
-    return {
-        **{
-            c: np.ascontiguousarray(p, dtype=np.float16) for c, p in zip("RGB", planes, strict=True)
-        },
-        "A": one,
-    }
+    return {"R": _half(r), "G": _half(g), "B": _half(b), "A": one}
 
 
 def tile_to_blender(field: np.ndarray) -> np.ndarray:
@@ -58,21 +57,29 @@ def tile_to_blender(field: np.ndarray) -> np.ndarray:
     return np.flipud(np.roll(field, (n // 2, n // 2), axis=(0, 1)))
 
 
+def _tile_half(field: np.ndarray) -> np.ndarray:
+    """``tile_to_blender`` as contiguous half floats (converted first: the same values, less
+    memory moved)."""
+    return _half(tile_to_blender(_half(field)))
+
+
 def tile_maps(tile: OceanTileFields) -> dict[str, dict[str, np.ndarray]]:
     """disp, normal and foam RGBA channels of the Ocean modifier's cache."""
-    t = tile_to_blender
+    t = _tile_half
     normal = tile.normal
+    foam = t(tile.foam)
     return {
         "disp": _rgba(t(tile.dx_m), t(tile.height_m), t(tile.dy_m)),
         "normal": _rgba(t(normal[..., 0]), t(normal[..., 2]), t(normal[..., 1])),
-        "foam": _rgba(t(tile.foam), t(tile.foam), t(tile.foam)),
+        "foam": _rgba(foam, foam, foam),
     }
 
 
 def world_maps(frame: Frame) -> dict[str, dict[str, np.ndarray]]:
     """disp and foam RGBA channels of the whole domain (row 0 = north = top, as the grid)."""
     s = frame.surface
-    return {"disp": _rgba(s.dx, s.height, s.dy), "foam": _rgba(s.foam, s.foam, s.foam)}
+    foam = _half(s.foam)
+    return {"disp": _rgba(s.dx, s.height, s.dy), "foam": _rgba(foam, foam, foam)}
 
 
 def blender_frame_name(kind: str, frame: int) -> str:

@@ -27,12 +27,26 @@ def normals_from_tangents(
     """Unit normals ``T_x x T_y / |T_x x T_y|``: (..., 3) float32 from two (x, y, z) tangents."""
     ax, ay, az = (np.asarray(c, dtype=np.float32) for c in tangent_x)
     bx, by, bz = (np.asarray(c, dtype=np.float32) for c in tangent_y)
-    normal = np.stack([ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx], axis=-1)
-    length = np.sqrt(np.sum(normal * normal, axis=-1, keepdims=True))
-    safe = np.where(length > 0, length, np.float32(1.0))
-    normal = normal / safe
-    normal[..., 2] = np.where(length[..., 0] > 0, normal[..., 2], np.float32(1.0))
-    return normal.astype(np.float32, copy=False)
+    shape = np.broadcast_shapes(ax.shape, ay.shape, az.shape, bx.shape, by.shape, bz.shape)
+    normal = np.empty((*shape, 3), np.float32)
+    nx, ny, nz = normal[..., 0], normal[..., 1], normal[..., 2]
+    np.multiply(ay, bz, out=nx)
+    nx -= az * by
+    np.multiply(az, bx, out=ny)
+    ny -= ax * bz
+    np.multiply(ax, by, out=nz)
+    nz -= ay * bx
+    length = nx * nx
+    length += ny * ny
+    length += nz * nz
+    np.sqrt(length, out=length)
+    ok = length > 0
+    if ok.all():
+        normal /= length[..., None]
+        return normal
+    normal /= np.where(ok, length, np.float32(1.0))[..., None]
+    normal[..., 2] = np.where(ok, normal[..., 2], np.float32(1.0))
+    return normal
 
 
 def _grid_gradient(field: np.ndarray, grid: Grid) -> tuple[np.ndarray, np.ndarray]:
