@@ -21,6 +21,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
+from typing import Any
 
 from pxr import Sdf, Usd, UsdUtils
 
@@ -156,13 +157,65 @@ def stitch(
         stamp(stage, settings, frames, "stage")
         del stage
         _set_companions(result, stage_rel)
-        # Export, not Save: saving the crate StitchClips wrote keeps its token
-        # table, temp names included, so the bytes would differ run to run
-        result.Export(str(fresh))
+        # Rewrite all three through canonical copies: saving the crate StitchClips
+        # wrote keeps its token table (temp names included), and the order in
+        # which crate layers list their specs and fields depends on the process's
+        # history, so the same stitch would not give the same bytes everywhere.
+        canonical_copy(result).Export(str(fresh))
         for src, dst in zip(temps, finals, strict=True):
+            canonical_copy(Sdf.Layer.OpenAsAnonymous(str(src))).Export(str(src))
             os.replace(src, dst)
         _export_as(fresh, final)
     return [stage_rel, *companion_rels(stage_rel)]
+
+
+def canonical_copy(source: Sdf.Layer) -> Sdf.Layer:
+    """An in-memory copy of ``source`` built in a fixed order, whatever the source's.
+
+    Specs are created in namespace order (properties, then child prims) and
+    each spec's fields in sorted order, into a text-format (SdfData) layer,
+    so exporting the copy gives the same bytes in any process.
+    """
+    copy = Sdf.Layer.CreateAnonymous(".usda")
+    _copy_info(source.pseudoRoot, copy.pseudoRoot, {"subLayers", "subLayerOffsets"})
+    for i, path in enumerate(source.subLayerPaths):
+        copy.subLayerPaths.append(path)
+        copy.subLayerOffsets[i] = source.subLayerOffsets[i]
+    for prim in source.rootPrims:
+        _copy_prim(prim, copy.pseudoRoot)
+    return copy
+
+
+def _copy_info(src: Sdf.Spec, dst: Sdf.Spec, skip: set[str]) -> None:
+    for key in sorted(src.ListInfoKeys()):
+        if key not in skip:
+            dst.SetInfo(key, src.GetInfo(key))
+
+
+def _copy_list(src: Any, dst: Any) -> None:
+    if src.isExplicit:
+        dst.explicitItems = list(src.explicitItems)
+        return
+    for name in ("deletedItems", "prependedItems", "appendedItems", "orderedItems", "addedItems"):
+        items = list(getattr(src, name))
+        if items:
+            setattr(dst, name, items)
+
+
+def _copy_prim(src: Sdf.PrimSpec, parent: Sdf.Spec) -> None:
+    prim = Sdf.PrimSpec(parent, src.name, src.specifier, src.typeName)
+    _copy_info(src, prim, {"specifier", "typeName"})
+    for prop in src.properties:
+        if isinstance(prop, Sdf.AttributeSpec):
+            attr = Sdf.AttributeSpec(prim, prop.name, prop.typeName, prop.variability, prop.custom)
+            _copy_info(prop, attr, {"typeName", "variability", "custom", "connectionPaths"})
+            _copy_list(prop.connectionPathList, attr.connectionPathList)
+        else:
+            rel = Sdf.RelationshipSpec(prim, prop.name, prop.custom, prop.variability)
+            _copy_info(prop, rel, {"custom", "variability", "targetPaths"})
+            _copy_list(prop.targetPathList, rel.targetPathList)
+    for child in src.nameChildren:
+        _copy_prim(child, prim)
 
 
 def _export_as(tmp: Path, final: Path) -> None:
