@@ -13,17 +13,46 @@ from __future__ import annotations
 import hashlib
 import os
 import secrets
+import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
 _LIVE_TEMPS: set[Path] = set()
+_TAG = threading.local()
+
+
+@contextmanager
+def temp_tag(tag: str) -> Iterator[None]:
+    """Put ``tag`` into the temp names this thread makes (``.<name>.<tag>-<pid>...``).
+
+    A task of a distributed run tags its temp files with the run's tag, so
+    the run's client can remove those a killed task left behind
+    (:func:`remove_tagged_temps`) without touching another run's.
+    """
+    previous = getattr(_TAG, "value", "")
+    _TAG.value = f"{tag}-"
+    try:
+        yield
+    finally:
+        _TAG.value = previous
 
 
 def temp_path_for(final: Path) -> Path:
     """A unique hidden temp name beside ``final`` that keeps its suffix."""
     token = secrets.token_hex(4)
-    return final.with_name(f".{final.stem}.{os.getpid()}.{token}.tmp{final.suffix}")
+    tag = getattr(_TAG, "value", "")
+    return final.with_name(f".{final.stem}.{tag}{os.getpid()}.{token}.tmp{final.suffix}")
+
+
+def remove_tagged_temps(folder: Path, tag: str) -> list[Path]:
+    """Delete the temp files under ``folder`` whose names carry ``tag``; return them."""
+    removed = []
+    for path in folder.rglob(f".*.{tag}-*.tmp*") if folder.is_dir() else ():
+        if path.is_file() and is_temp_name(path):
+            path.unlink(missing_ok=True)
+            removed.append(path)
+    return removed
 
 
 def is_temp_name(path: Path) -> bool:

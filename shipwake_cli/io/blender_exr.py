@@ -115,6 +115,9 @@ class BlenderExrWriter:
     def frame_files(self, frame: int) -> list[str]:
         return list(self.files_of(frame).values())
 
+    def shared_files(self) -> list[str]:
+        return [self.grid_json]
+
     def frame_is_done(self, frame: int) -> bool:
         for rel in self.frame_files(frame):
             try:

@@ -10,10 +10,20 @@ Two modes (``outputs.usd.clips``):
   the end of the run stitches every finished clip of this scenario into a
   value-clip stage (:mod:`shipwake_cli.io.usd_clips`).
 
+A run spread over processes (``RunContext.task``) cannot share one in-memory
+stage: for a single stage each task writes every frame's layer under
+``OUTDIR/.shipwake-parts/`` and the client, with :meth:`UsdWriter.absorb_parts`,
+copies their time samples into its stage in frame order, so the stage it
+exports has the same bytes as a single process's; then the parts are removed.
+With clips the tasks write the clips and the client stitches them.
+
 pxr objects stay inside this writer (they do not pickle).
 """
 
 from __future__ import annotations
+
+import shutil
+from pathlib import Path, PurePosixPath
 
 import fileseq
 from pxr import Sdf, Usd
@@ -26,6 +36,44 @@ from shipwake_cli.io.manifest import WrittenFile
 from shipwake_cli.io.usd_stage import StageAuthor, StageSettings, stamp
 from shipwake_cli.io.writers import RunContext, describe
 from shipwake_cli.pipeline.ships import proxy_mesh
+
+PARTS_DIR = ".shipwake-parts"
+"""Hidden folder (in the output folder) of the per-frame layers of a distributed single stage."""
+
+
+def part_rel(stage_rel: str, frame: int) -> str:
+    """``scene.usdc`` at frame 7 -> ``.shipwake-parts/scene.usdc/scene.0007.usdc``.
+
+    A text stage gets text parts: crate stores a vector of whole numbers
+    inline and drops the sign of a zero, which the text stage would print.
+    """
+    p = PurePosixPath(stage_rel)
+    suffix = ".usda" if p.suffix.lower() == ".usda" else ".usdc"
+    return f"{PARTS_DIR}/{stage_rel}/{p.stem}.{frame:04d}{suffix}"
+
+
+def remove_parts(outdir: Path, stage_rel: str) -> None:
+    """Delete a single stage's per-frame parts (and the parts folder once empty)."""
+    shutil.rmtree(outdir / PARTS_DIR / stage_rel, ignore_errors=True)
+    for folder in (outdir / PARTS_DIR / stage_rel).parents:
+        if folder == outdir:
+            break
+        try:
+            folder.rmdir()
+        except OSError:
+            break
+
+
+def _sampled_paths(layer: Sdf.Layer) -> list[Sdf.Path]:
+    """Every attribute path of ``layer`` that holds time samples."""
+    found: list[Sdf.Path] = []
+
+    def visit(path: Sdf.Path) -> None:
+        if path.IsPropertyPath() and layer.GetNumTimeSamplesForPath(path):
+            found.append(path)
+
+    layer.Traverse(Sdf.Path.absoluteRootPath, visit)
+    return found
 
 
 def stage_settings(ctx: RunContext) -> StageSettings:
@@ -87,6 +135,11 @@ class UsdWriter:
     def clips(self) -> bool:
         return bool(self.spec.clips)
 
+    @property
+    def parts(self) -> bool:
+        """A task of a distributed run writing a single stage's per-frame parts."""
+        return self.ctx.task and not self.clips
+
     def planned_files(self) -> list[str]:
         if not self.clips:
             return [self.spec.path]
@@ -121,6 +174,10 @@ class UsdWriter:
     def needs_all_frames(self) -> bool:
         return not self.clips
 
+    def shared_files(self) -> list[str]:
+        """The value-clip stage and its companions: every farm task re-stitches them."""
+        return [self.spec.path, *usd_clips.companion_rels(self.spec.path)] if self.clips else []
+
     # -- writing -----------------------------------------------------------------
 
     def _new_stage(self, frames: list[int], role: str) -> Usd.Stage:
@@ -130,6 +187,12 @@ class UsdWriter:
         return stage
 
     def write_frame(self, frame: Frame) -> list[WrittenFile]:
+        if self.parts:
+            stage = self._new_stage([frame.frame], "part")
+            self.author.author_frame(stage, frame)
+            part = self.ctx.outdir / part_rel(self.spec.path, frame.frame)
+            write_atomic(part, lambda tmp: stage.GetRootLayer().Export(str(tmp)))
+            return []
         if not self.clips:
             if self._stage is None:
                 self._stage = self._new_stage(list(self.ctx.frames), "stage")
@@ -141,6 +204,27 @@ class UsdWriter:
         rel = usd_clips.clip_rel(self.spec.path, frame.frame)
         write_atomic(self.ctx.outdir / rel, lambda tmp: stage.GetRootLayer().Export(str(tmp)))
         return [describe(self.ctx.outdir, rel, self.kind, frame.frame)]
+
+    def absorb_parts(self, frames: list[int]) -> None:
+        """Author the frames a distributed run's tasks wrote as parts (in frame order).
+
+        Copies each part's time samples into this writer's stage: the stage
+        then holds what :meth:`write_frame` would have put there.
+        """
+        if self.clips:
+            return
+        for number in sorted(frames):
+            path = self.ctx.outdir / part_rel(self.spec.path, number)
+            layer = Sdf.Layer.OpenAsAnonymous(str(path))
+            if layer is None:
+                raise RunError(f"{path}: a task's USD part is missing")
+            if self._stage is None:
+                self._stage = self._new_stage(list(self.ctx.frames), "stage")
+            target = self._stage.GetRootLayer()
+            t = float(number)
+            for attr in _sampled_paths(layer):
+                target.SetTimeSample(attr, t, layer.QueryTimeSample(attr, t))
+            self._seen.append(number)
 
     def finish(self) -> list[WrittenFile]:
         if self.clips:

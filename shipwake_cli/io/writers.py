@@ -30,6 +30,9 @@ class RunContext:
     frames : the frames this run computes, ascending
     hulls : hull meshes by ship name (ship frame, see :class:`HullMesh`); a ship
         without an entry gets a proxy hull of its length, beam and draught
+    task : this is one task of a run spread over processes
+        (:mod:`shipwake_cli.pipeline.distributed`): write each frame's files
+        only; the run's client writes the whole-run files from them
     """
 
     scenario: Scenario
@@ -37,6 +40,7 @@ class RunContext:
     frames: tuple[int, ...]
     version: str = __version__
     hulls: Mapping[str, HullMesh] = field(default_factory=dict)
+    task: bool = False
 
 
 def frame_path(pattern: str, frame: int) -> str:
@@ -85,6 +89,17 @@ class Writer(Protocol):
     def finish(self) -> list[WrittenFile]:
         """Write what is left once every frame was seen; return those files."""
         ...
+
+
+def shared_files(writer: Writer) -> list[str]:
+    """Whole-run files that runs of one scenario over different frames all rewrite.
+
+    Farm tasks writing frame ranges into one folder each rewrite these (the
+    Blender layout's grid.json, the value-clip stage), so finding them is no
+    reason to refuse a run; writers list them in an optional ``shared_files()``.
+    """
+    method = getattr(writer, "shared_files", None)
+    return list(method()) if method is not None else []
 
 
 class ExrWriter:
