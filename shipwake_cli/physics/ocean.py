@@ -590,6 +590,7 @@ def ocean_on_grid(
     antialias: bool = True,
     fields: TileFields | None = None,
     spectrum: np.ndarray | None = None,
+    workers: int = -1,
 ) -> OceanFields:
     """The ambient sea at time ``t_s`` (s) on a world grid, seamless across tiles.
 
@@ -602,6 +603,7 @@ def ocean_on_grid(
     fields : ``tile.fields(t_s, grid_wavenumber_cut(tile, grid, antialias))``
         if the caller has it (the same result without transforming again)
     spectrum : ``tile.spectrum_at(t_s)`` if the caller has it
+    workers : FFT threads (see :meth:`OceanTile.fields`)
     """
     if tile.h0 is None:
         zero = np.zeros(grid.shape, dtype=np.float32)
@@ -609,32 +611,33 @@ def ocean_on_grid(
     if fields is not None:
         stack = np.stack([fields.height_m, fields.dx_m, fields.dy_m, fields.j_minus()])
     else:
-        stack = _surface_stack(tile, t_s, grid_wavenumber_cut(tile, grid, antialias), spectrum)
+        k_cut = grid_wavenumber_cut(tile, grid, antialias)
+        stack = _surface_stack(tile, t_s, k_cut, spectrum, workers)
     height, dx, dy, j_minus = sample_periodic(stack, tile.cell_m, grid.x_m(), grid.y_m())
     p = tile.params
     return OceanFields(height, dx, dy, foam_from_j_minus(j_minus, p.foam_threshold, p.foam_fade))
 
 
 def _surface_stack(
-    tile: OceanTile, t_s: float, k_cut: float | None, spectrum: np.ndarray | None
+    tile: OceanTile, t_s: float, k_cut: float | None, spectrum: np.ndarray | None, workers: int
 ) -> np.ndarray:
     """(4, N, N) height, dx, dy, J- of the tile, without the slopes' transforms."""
     n = tile.cells
     if len(tile._multipliers) == 3:  # no choppiness: flat displacement, J- = 1
-        height = tile.transform(t_s, (0,), k_cut, spectrum=spectrum)[0]
+        height = tile.transform(t_s, (0,), k_cut, workers, spectrum)[0]
         flat = _flat_fields(n, tile.cell_m)
         return np.stack([height, flat.dx_m, flat.dy_m, flat.j_minus()])
-    out = tile.transform(t_s, SURFACE_ROWS, k_cut, spectrum=spectrum)
+    out = tile.transform(t_s, SURFACE_ROWS, k_cut, workers, spectrum)
     j_minus = _j_minus(1.0 + out[3], 1.0 + out[4], out[5])
     return np.stack([out[0], out[1], out[2], j_minus])
 
 
 def ocean_height_on_grid(
-    tile: OceanTile, grid: Grid, t_s: float, *, antialias: bool = True
+    tile: OceanTile, grid: Grid, t_s: float, *, antialias: bool = True, workers: int = -1
 ) -> np.ndarray:
     """``ocean_on_grid(...).height_m`` alone, (ny, nx) float32: one inverse FFT, one field."""
     if tile.h0 is None:
         return np.zeros(grid.shape, dtype=np.float32)
     k_cut = grid_wavenumber_cut(tile, grid, antialias)
-    height = tile.transform(t_s, (0,), k_cut)
+    height = tile.transform(t_s, (0,), k_cut, workers)
     return sample_periodic(height, tile.cell_m, grid.x_m(), grid.y_m())[0]

@@ -27,16 +27,33 @@ SIMULATED = "simulated"
 OFF = "off"
 
 
-class FrameComputer:
-    """Frames of one scenario."""
+def simulated_parts(scenario: Scenario) -> dict[str, str]:
+    """Status of each physical part: simulated, or off (by the scenario)."""
+    s = scenario
+    ocean_off = s.ocean.spectrum == "none" or s.ocean.wind_speed == 0
+    return {
+        "ocean": OFF if ocean_off else SIMULATED,
+        "wake": OFF if s.wake.model == "none" or not s.ships else SIMULATED,
+        "spray": OFF if not s.spray.enabled or not s.ships else SIMULATED,
+    }
 
-    def __init__(self, scenario: Scenario, timer: StageTimer | None = None) -> None:
+
+class FrameComputer:
+    """Frames of one scenario.
+
+    fft_workers : threads per inverse FFT (-1: every core; a task of a
+        distributed run sharing a machine with others uses fewer)
+    """
+
+    def __init__(
+        self, scenario: Scenario, timer: StageTimer | None = None, fft_workers: int = -1
+    ) -> None:
         self.scenario = scenario
         self.grid = scenario.domain.grid()
         self.tracks = build_tracks(scenario.ships)
         self.timer = timer or StageTimer()
         blender = scenario.outputs.exr.enabled and scenario.outputs.exr.layout == "blender"
-        self.ocean = OceanStage(scenario.ocean, scenario.seed, keep_tile=blender)
+        self.ocean = OceanStage(scenario.ocean, scenario.seed, blender, fft_workers)
         self.wake = WakeStage(scenario, self.tracks)
         self.spray: SprayStage | None = None
         if self.parts()["spray"] == SIMULATED:
@@ -48,16 +65,7 @@ class FrameComputer:
 
     def parts(self) -> dict[str, str]:
         """Status of each physical part: simulated, off (by the scenario), or not yet."""
-        s = self.scenario
-        ocean_off = s.ocean.spectrum == "none" or s.ocean.wind_speed == 0
-        return {
-            "ocean": OFF if ocean_off else SIMULATED,
-            "wake": OFF if s.wake.model == "none" or not s.ships else self._wake_status(),
-            "spray": OFF if not s.spray.enabled or not s.ships else SIMULATED,
-        }
-
-    def _wake_status(self) -> str:
-        return SIMULATED
+        return simulated_parts(self.scenario)
 
     def ship_states(self, t_s: float) -> tuple[ShipState, ...]:
         states = []

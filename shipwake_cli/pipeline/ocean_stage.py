@@ -52,12 +52,16 @@ class OceanStage:
     keep_tile : the whole tile is wanted too at every frame time (the Blender
         layout): the transforms of a frame time are then shared between
         :meth:`on_grid` and :meth:`tile_fields` (the last time's are kept).
+    fft_workers : threads per inverse FFT (-1: every core); results do not depend on it
     """
 
-    def __init__(self, spec: OceanSpec, seed: int, keep_tile: bool = False) -> None:
+    def __init__(
+        self, spec: OceanSpec, seed: int, keep_tile: bool = False, fft_workers: int = -1
+    ) -> None:
         self.params = ocean_params(spec, seed)
         self.tile = OceanTile(self.params)
         self.keep_tile = keep_tile
+        self.fft_workers = fft_workers
         self._last: tuple[float, TileFields] | None = None
         self._spectrum: tuple[float, np.ndarray] | None = None
 
@@ -75,18 +79,21 @@ class OceanStage:
     def _full_tile(self, t_s: float) -> TileFields:
         """Every tile field at ``t_s``, whole band (kept for the same time's next call)."""
         if self._last is None or self._last[0] != t_s:
-            self._last = (t_s, self.tile.fields(t_s, spectrum=self._spectrum_at(t_s)))
+            spectrum = self._spectrum_at(t_s)
+            fields = self.tile.fields(t_s, workers=self.fft_workers, spectrum=spectrum)
+            self._last = (t_s, fields)
         return self._last[1]
 
     def on_grid(self, grid: Grid, t_s: float) -> OceanFields:
         """Height, displacement and foam of the ambient sea on the world grid at ``t_s``."""
         if self.keep_tile and grid_wavenumber_cut(self.tile, grid) is None:
             return ocean_on_grid(self.tile, grid, t_s, fields=self._full_tile(t_s))
-        return ocean_on_grid(self.tile, grid, t_s, spectrum=self._spectrum_at(t_s))
+        spectrum = self._spectrum_at(t_s)
+        return ocean_on_grid(self.tile, grid, t_s, spectrum=spectrum, workers=self.fft_workers)
 
     def height_on_grid(self, grid: Grid, t_s: float) -> np.ndarray:
         """The ambient sea's height alone on the world grid (what the spray looks back at)."""
-        return ocean_height_on_grid(self.tile, grid, t_s)
+        return ocean_height_on_grid(self.tile, grid, t_s, workers=self.fft_workers)
 
     def tile_fields(self, t_s: float) -> OceanTileFields:
         """The whole periodic tile at ``t_s`` (for the Blender-layout bake)."""

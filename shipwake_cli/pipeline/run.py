@@ -19,8 +19,8 @@ from shipwake_cli.io.manifest import (
     read_manifest,
     write_manifest,
 )
-from shipwake_cli.io.writers import RunContext, Writer, describe, enabled_writers
-from shipwake_cli.pipeline.compute import FrameComputer
+from shipwake_cli.io.writers import RunContext, Writer, describe, enabled_writers, shared_files
+from shipwake_cli.pipeline.compute import FrameComputer, simulated_parts
 from shipwake_cli.pipeline.ships import hull_meshes
 from shipwake_cli.pipeline.timing import StageTimer
 from shipwake_cli.scenario.model import Scenario
@@ -59,20 +59,27 @@ class RunReport:
     stage_seconds: dict[str, float]
     parts: dict[str, str]
     manifest: Manifest | None = None
+    chunks: list[tuple[int, ...]] | None = None
+    """The frame chunks of a run spread over processes (None for one process)."""
 
 
 def _existing_outputs(scenario: Scenario, outdir: Path, writers: list[Writer]) -> list[str]:
     """Files this run would replace, and a manifest of another scenario.
 
     A manifest of the same scenario is fine: farm tasks write disjoint frame
-    ranges into one folder and their entries merge.
+    ranges into one folder and their entries merge. So are the whole-run
+    files such tasks all rewrite (:func:`~shipwake_cli.io.writers.shared_files`),
+    unless the folder's manifest is another scenario's.
     """
-    paths = [p for w in writers for p in w.planned_files()]
-    found = [p for p in paths if (outdir / p).exists()]
+    other = False
     if (outdir / MANIFEST_NAME).exists():
         manifest = read_manifest(outdir)
-        if manifest is None or manifest.scenario_hash != scenario.scenario_hash:
-            found.append(MANIFEST_NAME)
+        other = manifest is None or manifest.scenario_hash != scenario.scenario_hash
+    shared = set() if other else {p for w in writers for p in shared_files(w)}
+    paths = [p for w in writers for p in w.planned_files() if p not in shared]
+    found = [p for p in paths if (outdir / p).exists()]
+    if other:
+        found.append(MANIFEST_NAME)
     return found
 
 
@@ -104,6 +111,11 @@ def plan_run(scenario: Scenario, outdir: Path, frames: tuple[int, ...], mode: st
     return RunPlan(scenario, outdir, frames, compute, skipped, tuple(writers), write)
 
 
+def writes_frame(plan: RunPlan, writer: Writer, number: int) -> bool:
+    """Whether ``writer`` is handed frame ``number`` (written, or held for a whole-run file)."""
+    return number in plan.write[writer.kind] or writer.needs_all_frames()
+
+
 def execute(plan: RunPlan, progress: Progress | None = None) -> RunReport:
     """Compute and write the planned frames; then the writers' final files and the manifest."""
     timer = StageTimer()
@@ -113,11 +125,16 @@ def execute(plan: RunPlan, progress: Progress | None = None) -> RunReport:
     for done, number in enumerate(plan.compute, start=1):
         frame = computer.compute(number)
         for writer in plan.writers:
-            if number in plan.write[writer.kind] or writer.needs_all_frames():
+            if writes_frame(plan, writer, number):
                 with timer.stage(writer.kind):
                     files.extend(writer.write_frame(frame))
         if progress is not None:
             progress(done, total)
+    return finish_run(plan, files, timer)
+
+
+def finish_run(plan: RunPlan, files: list[WrittenFile], timer: StageTimer) -> RunReport:
+    """After every frame: the writers' whole-run files, the kept frames, the manifest."""
     for writer in plan.writers:
         with timer.stage(writer.kind):
             files.extend(writer.finish())
@@ -131,7 +148,7 @@ def execute(plan: RunPlan, progress: Progress | None = None) -> RunReport:
         list(plan.skipped),
         files,
         timer.as_dict(),
-        computer.parts(),
+        simulated_parts(plan.scenario),
         manifest,
     )
 
