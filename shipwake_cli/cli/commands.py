@@ -29,6 +29,18 @@ def add_commands(sub: Any) -> None:
     mode.add_argument(
         "--resume", action="store_true", help="skip frames already written for this scenario"
     )
+    where = run.add_mutually_exclusive_group()
+    where.add_argument(
+        "--workers",
+        type=int,
+        metavar="N",
+        help="compute frame chunks in N local processes (a Dask LocalCluster; shipwake[dask])",
+    )
+    where.add_argument(
+        "--scheduler",
+        metavar="URL",
+        help="send frame chunks to a running Dask scheduler, e.g. tcp://HOST:8786",
+    )
     run.set_defaults(handler=cmd_run)
 
     validate = sub.add_parser("validate", help="check a scenario without simulating")
@@ -190,6 +202,7 @@ def _report_json(report: RunReport) -> dict[str, Any]:
         "seconds": report.stage_seconds,
         "parts": report.parts,
         "manifest": str(report.outdir / "manifest.json"),
+        **({"chunks": [[c[0], c[-1]] for c in report.chunks]} if report.chunks is not None else {}),
     }
 
 
@@ -201,8 +214,19 @@ def cmd_run(args: argparse.Namespace, console: Console) -> None:
         else all_frames(scenario.time)
     )
     mode = "overwrite" if args.overwrite else "resume" if args.resume else "new"
+    cluster = None
+    if args.workers is not None or args.scheduler is not None:
+        from shipwake_cli.pipeline.distributed import Cluster
+
+        cluster = Cluster(args.workers, args.scheduler)
     plan = plan_run(scenario, args.outdir, frames, mode)
-    report = execute(plan, console.progress("shipwake"))
+    if cluster is None:
+        report = execute(plan, console.progress("shipwake"))
+    else:
+        from shipwake_cli.pipeline.distributed import execute_distributed
+
+        console.info(f"shipwake: {len(plan.compute)} frames on {cluster.describe()}")
+        report = execute_distributed(plan, cluster, console.progress("shipwake"))
     if args.json:
         console.json(_report_json(report))
         return
