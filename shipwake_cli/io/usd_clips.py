@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 from typing import Any
 
-from pxr import Sdf, Usd, UsdUtils
+from pxr import Gf, Sdf, Usd, UsdUtils, Vt
 
 from shipwake_cli.errors import RunError
 from shipwake_cli.io.atomic import temp_path_for, track, tracked_temps
@@ -120,18 +120,25 @@ def matching_clips(
     return [i for i in infos if i and i.scenario_hash == scenario_hash and i.version == version]
 
 
-def _set_companions(layer: Sdf.Layer, stage_rel: str) -> None:
-    """Point the stitched layer at the final (not the temp) topology and manifest names."""
+def _set_companions(layer: Sdf.Layer, stage_rel: str, clips: Sequence[ClipInfo]) -> None:
+    """Point the stitched layer at the final (not the temp) topology and manifest names,
+    and list every clip (in frame order) in its clip metadata."""
     topo = "./" + PurePosixPath(topology_rel(stage_rel)).name
     manifest = "./" + PurePosixPath(manifest_rel(stage_rel)).name
     layer.subLayerPaths.clear()
     layer.subLayerPaths.append(topo)
     spec = layer.GetPrimAtPath(WORLD)
-    clips = dict(spec.GetInfo("clips"))
-    default = dict(clips["default"])
+    info = dict(spec.GetInfo("clips"))
+    default = dict(info["default"])
     default["manifestAssetPath"] = Sdf.AssetPath(manifest)
-    clips["default"] = default
-    spec.SetInfo("clips", clips)
+    folder = PurePosixPath(stage_rel).parent
+    default["assetPaths"] = Sdf.AssetPathArray(
+        [Sdf.AssetPath(f"./{PurePosixPath(c.rel).relative_to(folder)}") for c in clips]
+    )
+    default["active"] = Vt.Vec2dArray([Gf.Vec2d(c.frame, i) for i, c in enumerate(clips)])
+    default["times"] = Vt.Vec2dArray([Gf.Vec2d(c.frame, c.frame) for c in clips])
+    info["default"] = default
+    spec.SetInfo("clips", info)
 
 
 def stitch(
@@ -150,20 +157,26 @@ def stitch(
     fresh = temp_path_for(final.with_suffix(CLIP_SUFFIX))
     with locked(outdir), tracked_temps([track(tmp), track(fresh), *(track(t) for t in temps)]):
         result = Sdf.Layer.New(Sdf.FileFormat.FindByExtension("usdc"), str(tmp))
-        paths = [str(outdir / c.rel) for c in ordered]
-        if not UsdUtils.StitchClips(result, paths, WORLD, frames[0], frames[-1]):
+        # Every clip holds the same prims and attributes, so StitchClips reads the
+        # first alone for the topology and manifest (reading all N held N clips
+        # in memory at once) and the clip list is written here.
+        first = str(outdir / ordered[0].rel)
+        if not UsdUtils.StitchClips(result, [first], WORLD, frames[0], frames[0]):
             raise RunError(f"{stage_rel}: UsdUtils.StitchClips failed")
         stage = Usd.Stage.Open(result, load=Usd.Stage.LoadNone)
         stamp(stage, settings, frames, "stage")
         del stage
-        _set_companions(result, stage_rel)
+        _set_companions(result, stage_rel, ordered)
         # Rewrite all three through canonical copies: saving the crate StitchClips
         # wrote keeps its token table (temp names included), and the order in
         # which crate layers list their specs and fields depends on the process's
         # history, so the same stitch would not give the same bytes everywhere.
         canonical_copy(result).Export(str(fresh))
         for src, dst in zip(temps, finals, strict=True):
-            canonical_copy(Sdf.Layer.OpenAsAnonymous(str(src))).Export(str(src))
+            layer = canonical_copy(Sdf.Layer.OpenAsAnonymous(str(src)))
+            if layer.HasStartTimeCode():  # the topology spans the frames, as StitchClips's would
+                layer.startTimeCode, layer.endTimeCode = frames[0], frames[-1]
+            layer.Export(str(src))
             os.replace(src, dst)
         _export_as(fresh, final)
     return [stage_rel, *companion_rels(stage_rel)]

@@ -48,6 +48,7 @@ from shipwake_cli.pipeline.timing import StageTimer
 from shipwake_cli.scenario.model import Scenario
 
 INSTALL_HINT = "pip install 'shipwake[dask]'"
+PRE_SPAWN = "distributed.nanny.pre-spawn-environ"
 RETRIES = 2
 """Times a chunk that raised is run again (a chunk whose worker died is rescheduled by Dask)."""
 FAULT_ENV = "SHIPWAKE_TEST_KILL_MARKER"
@@ -193,13 +194,19 @@ def dask_client(cluster: Cluster) -> Iterator[Any]:
         with client:
             yield client
         return
-    local = distributed.LocalCluster(
-        n_workers=cluster.workers,
-        threads_per_worker=1,
-        processes=True,
-        dashboard_address=None,
-        silence_logs=logging.ERROR,
-    )
+    import dask
+
+    # Dask's nanny sets MALLOC_TRIM_THRESHOLD_=65536 in its workers, which makes
+    # every large numpy temporary a fresh mmap and page-faults the frame loop
+    # (about 2x the system time here); the workers keep glibc's default instead.
+    with dask.config.set({f"{PRE_SPAWN}.MALLOC_TRIM_THRESHOLD_": None}):
+        local = distributed.LocalCluster(
+            n_workers=cluster.workers,
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=None,
+            silence_logs=logging.ERROR,
+        )
     with local, distributed.Client(local) as client:
         yield client
 
