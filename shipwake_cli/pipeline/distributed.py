@@ -44,6 +44,7 @@ from shipwake_cli.io.writers import RunContext, enabled_writers
 from shipwake_cli.pipeline.compute import FrameComputer
 from shipwake_cli.pipeline.frames import contiguous_chunks
 from shipwake_cli.pipeline.run import Progress, RunPlan, RunReport, finish_run, writes_frame
+from shipwake_cli.pipeline.ships import hull_meshes
 from shipwake_cli.pipeline.timing import StageTimer
 from shipwake_cli.scenario.model import Scenario
 
@@ -151,8 +152,9 @@ def run_chunk(task: ChunkTask) -> ChunkResult:
     files: list[WrittenFile] = []
     with temp_tag(task.tag):
         computer = FrameComputer(task.scenario, timer, _fft_workers(task))
-        ctx = RunContext(task.scenario, Path(task.outdir), task.frames, task=True)
-        writers, _ = enabled_writers(ctx)
+        hulls = hull_meshes(task.scenario)
+        ctx = RunContext(task.scenario, Path(task.outdir), task.frames, hulls=hulls, task=True)
+        writers = enabled_writers(ctx)
         for i, number in enumerate(task.frames):
             frame = computer.compute(number)
             for writer in writers:
