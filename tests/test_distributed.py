@@ -19,9 +19,11 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from shipwake_cli.cli.app import main
+from shipwake_cli.io import exr
 from shipwake_cli.io.manifest import read_manifest
 from shipwake_cli.pipeline.distributed import FAULT_ENV, split_chunks
 from tests.conftest import REPO, run_cli
@@ -174,6 +176,46 @@ def test_local_workers_match_one_process(tmp_path):
     done = run_cli("run", shot, "-o", tmp_path / "two", "--workers", "2", "-q")
     assert done.returncode == 0, done.stderr
     assert_same_outputs(tmp_path / "one", tmp_path / "two")
+
+
+LINEAR = """\
+version: 1
+time: {fps: 5, frames: 8}
+domain: {center: [0.0, 0.0], size: [520.0, 240.0], cell: 4.0}
+ocean: {spectrum: none}
+ships:
+  - name: d
+    type: destroyer
+    track:
+      waypoints:
+        - {t: -30.0, x: -300.0, y: -60.0}
+        - {t: 0.0, x: 0.0, y: 0.0}
+        - {t: 20.0, x: 180.0, y: 60.0}
+wake: {model: linear, stern_foam: {enabled: false}}
+spray: {enabled: false}
+outputs: {exr: {path: exr/sea.####.exr}, usd: {enabled: false}}
+"""
+
+
+def test_linear_wake_split_matches_within_its_tolerance(tmp_path):
+    """A chunk starting late on a curved track pre-rolls from an approximate state
+    (docs/determinism.md): its frames agree with one process's to 1e-4 of the peak."""
+    shot = tmp_path / "linear.yaml"
+    shot.write_text(LINEAR)
+    assert main(["run", str(shot), "-o", str(tmp_path / "one"), "-q"]) == 0
+    done = run_cli("run", shot, "-o", tmp_path / "two", "--workers", "2", "-q")
+    assert done.returncode == 0, done.stderr
+    one, two = folder_hashes(tmp_path / "one"), folder_hashes(tmp_path / "two")
+    assert sorted(one) == sorted(two)
+    for f in range(1, 9):
+        rel = f"exr/sea.{f:04d}.exr"
+        a = exr.from_bytes((tmp_path / "one" / rel).read_bytes()).channels
+        b = exr.from_bytes((tmp_path / "two" / rel).read_bytes()).channels
+        peak = np.abs(a["wake"]).max()
+        assert peak > 0.01
+        assert np.abs(a["wake"] - b["wake"]).max() <= 1e-4 * peak
+        if f <= 4:  # the first chunk starts where the single run does: the same bytes
+            assert one[rel] == two[rel]
 
 
 def test_farm_split_then_assemble_matches_one_run(tmp_path):
