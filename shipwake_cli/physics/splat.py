@@ -160,9 +160,16 @@ def _deposit(
         ui, vi = u0[ok].astype(np.int64), v0[ok].astype(np.int64)
         touched[ui // TILE, vi // TILE] = True
         flat = ((ui * nx_l + vi)[:, None] + corner).ravel()
+        if len(flat) == 0:
+            continue
         tent = np.stack([(1 - fu) * (1 - fv), (1 - fu) * fv, fu * (1 - fv), fu * fv], axis=1)
+        # bincount over the nodes the chunk touches only: the same per-node sums
+        # (a bin never sums to -0, so the untouched nodes' += 0 changed nothing)
+        base = int(flat.min())
+        span = int(flat.max()) - base + 1
         for k, w in enumerate(weights):
-            acc[k] += np.bincount(flat, (tent * w[sl][ok, None]).ravel(), minlength=acc.shape[1])
+            part = np.bincount(flat - base, (tent * w[sl][ok, None]).ravel(), minlength=span)
+            acc[k, base : base + span] += part
     # a corner one node on may lie in the next tile down or right
     touched[1:, :] |= touched[:-1, :].copy()
     touched[:, 1:] |= touched[:, :-1].copy()
