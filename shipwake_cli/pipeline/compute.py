@@ -56,6 +56,7 @@ class FrameComputer:
         self.ocean = OceanStage(scenario.ocean, scenario.seed, blender, fft_workers)
         self.wake = WakeStage(scenario, self.tracks)
         self.spray: SprayStage | None = None
+        self._last_frame = -(2**62)
         if self.parts()["spray"] == SIMULATED:
             params = spray_params(scenario.spray)
             keep = cache_size(frames_looked_back(params, scenario.time), self.grid.shape)
@@ -114,14 +115,28 @@ class FrameComputer:
             ocean = self.ocean.height_on_grid(self.grid, t)
         return ocean + self._waves(frame)
 
+    def _prefetch(self, frame: int) -> bool:
+        """Whether to compute the look-back surfaces before ``frame``, oldest first.
+
+        Not when ``frame`` follows the frame computed last: the spray then
+        resumes and needs only that frame's surface, which the cache holds.
+        Not when the cache cannot hold the whole look-back either: the spray
+        fetches the surfaces oldest first itself, and fetching them here too
+        would compute each twice (and every frame again, the cache thrashing).
+        """
+        if frame == self._last_frame + 1:
+            return False
+        return self.heights.maxsize > self.lookback
+
     def compute(self, frame: int) -> Frame:
         """Everything for ``frame``."""
         t = self.scenario.time.time_s(frame)
-        if self.spray is not None:
+        if self.spray is not None and self._prefetch(frame):
             # the surfaces the droplets' lives span, oldest first (a stepped wave
-            # model then only moves forward; in a sequential run they are cached)
+            # model then only moves forward)
             for earlier in range(frame - self.lookback, frame):
                 self.heights.height(earlier)
+        self._last_frame = frame
         surface = self.surface_fields(frame)
         spray = ()
         if self.spray is not None:
