@@ -1,14 +1,15 @@
 """Per-frame cost against grid size and ship count: close to linear in cells.
 
     python benchmarks/bench_scaling.py [--sizes 256 512 1024 2048] [--ships 1 2 4 8 16]
-                                       [--ship-cells 1024] [--frames 3] [--no-usd]
+                                       [--ship-cells 512] [--frames 3] [--no-usd]
 
 One process, in-process timing (the pipeline's own stage timer): for each
 case a scenario with a square domain of N x N cells (1 m cells; FFT ocean on
 a 500 m tile of 512 cells; destroyers at 10 m/s with spray, spread over the
 domain) writes EXR (float32, five channels) and, unless ``--no-usd``, USD
 value clips (a mesh of N x N vertices per frame). The first frame is timed
-apart (it computes the surfaces of the frames its spray looks back at); then
+apart (it computes the ocean and waves of the 96 frames its spray looks
+back at, ``(spray.lifetime + spray.foam_fade) * fps``); then
 ``--frames`` frames are timed and their median per stage is reported, with
 the cost per cell (nanoseconds per cell per frame), which stays about
 constant when the cost is linear in cells.
@@ -123,7 +124,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[256, 512, 1024, 2048])
     parser.add_argument("--ships", type=int, nargs="+", default=[1, 2, 4, 8, 16])
-    parser.add_argument("--ship-cells", type=int, default=1024, help="grid of the ships sweep")
+    parser.add_argument("--ship-cells", type=int, default=512, help="grid of the ships sweep")
     parser.add_argument("--frames", type=int, default=3, help="frames timed after the first")
     parser.add_argument("--no-usd", action="store_true", help="EXR only")
     args = parser.parse_args()
