@@ -159,16 +159,20 @@ def _deposit(
         fu, fv = (u - u0)[ok], (v - v0)[ok]
         ui, vi = u0[ok].astype(np.int64), v0[ok].astype(np.int64)
         touched[ui // TILE, vi // TILE] = True
-        flat = ((ui * nx_l + vi)[:, None] + corner).ravel()
-        if len(flat) == 0:
+        node = ui * nx_l + vi
+        if len(node) == 0:
             continue
+        # when the chunk touches a small part of the level, bincount over that
+        # span only: the same per-node sums (a bin never sums to -0, so the
+        # untouched nodes' += 0 changed nothing)
+        base = int(node.min())
+        span = int(node.max()) + nx_l + 2 - base
+        if 2 * span > acc.shape[1]:
+            base, span = 0, acc.shape[1]
+        flat = ((node - base)[:, None] + corner).ravel()
         tent = np.stack([(1 - fu) * (1 - fv), (1 - fu) * fv, fu * (1 - fv), fu * fv], axis=1)
-        # bincount over the nodes the chunk touches only: the same per-node sums
-        # (a bin never sums to -0, so the untouched nodes' += 0 changed nothing)
-        base = int(flat.min())
-        span = int(flat.max()) - base + 1
         for k, w in enumerate(weights):
-            part = np.bincount(flat - base, (tent * w[sl][ok, None]).ravel(), minlength=span)
+            part = np.bincount(flat, (tent * w[sl][ok, None]).ravel(), minlength=span)
             acc[k, base : base + span] += part
     # a corner one node on may lie in the next tile down or right
     touched[1:, :] |= touched[:-1, :].copy()
