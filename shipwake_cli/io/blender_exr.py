@@ -156,12 +156,13 @@ class BlenderExrWriter:
         tile = self._tile(frame)
         headers = self._headers(frame, tile)
         maps = {"ocean": tile_maps(tile), "world": world_maps(frame)}
-        written = []
-        for (part, name), rel in self.files_of(frame.frame).items():
-            image = exr.ExrImage(headers[part], maps[part][name])
-            data = exr.to_bytes(image)
-            written.append(record(self.ctx.outdir, rel, data, self.kind, frame.frame))
-        return written
+        files = self.files_of(frame.frame)
+        images = [exr.ExrImage(headers[part], maps[part][name]) for part, name in files]
+        encoded = exr.to_bytes_many(images)
+        return [
+            record(self.ctx.outdir, rel, data, self.kind, frame.frame)
+            for rel, data in zip(files.values(), encoded, strict=True)
+        ]
 
     def finish(self) -> list[WrittenFile]:
         """``world/grid.json``: where the world maps' pixels are, for the bpy setup script."""

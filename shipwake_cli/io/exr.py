@@ -22,6 +22,9 @@ writer puts the bytes in place atomically (temp file, then rename).
 from __future__ import annotations
 
 import io
+import os
+from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Any
 
@@ -80,6 +83,18 @@ def to_bytes(image: ExrImage) -> bytes:
     stream = io.BytesIO()
     OpenEXR.File(header, image.channels).write(stream)
     return stream.getvalue()
+
+
+def to_bytes_many(images: Sequence[ExrImage]) -> list[bytes]:
+    """Several EXR files' bytes, compressed side by side on the machine's cores.
+
+    OpenEXR's encoder releases the GIL, so threads run it in parallel; each
+    file's bytes are those :func:`to_bytes` gives.
+    """
+    if len(images) < 2:
+        return [to_bytes(image) for image in images]
+    with ThreadPoolExecutor(min(len(images), os.cpu_count() or 1)) as pool:
+        return list(pool.map(to_bytes, images))
 
 
 def from_bytes(data: bytes, *, header_only: bool = False) -> ExrImage:

@@ -40,8 +40,9 @@ from typing import Any
 from shipwake_cli.errors import RunError, UsageError
 from shipwake_cli.io.atomic import remove_tagged_temps, temp_tag
 from shipwake_cli.io.manifest import WrittenFile
-from shipwake_cli.io.writers import RunContext, enabled_writers
+from shipwake_cli.io.writers import RunContext, Writer, enabled_writers
 from shipwake_cli.pipeline.compute import FrameComputer
+from shipwake_cli.pipeline.frame_loop import compute_and_write
 from shipwake_cli.pipeline.frames import contiguous_chunks
 from shipwake_cli.pipeline.run import Progress, RunPlan, RunReport, finish_run, writes_frame
 from shipwake_cli.pipeline.ships import hull_meshes
@@ -149,20 +150,22 @@ def _fault_hook() -> None:
 def run_chunk(task: ChunkTask) -> ChunkResult:
     """Compute the chunk's frames and write their per-frame files (runs in a worker)."""
     timer = StageTimer()
-    files: list[WrittenFile] = []
     with temp_tag(task.tag):
         computer = FrameComputer(task.scenario, timer, _fft_workers(task))
         hulls = hull_meshes(task.scenario)
         ctx = RunContext(task.scenario, Path(task.outdir), task.frames, hulls=hulls, task=True)
         writers = enabled_writers(ctx)
-        for i, number in enumerate(task.frames):
-            frame = computer.compute(number)
-            for writer in writers:
-                if number in task.write.get(writer.kind, ()):
-                    with timer.stage(writer.kind):
-                        files.extend(writer.write_frame(frame))
-            if i == 0:
+
+        def writers_of(number: int) -> list[Writer]:
+            return [w for w in writers if number in task.write.get(w.kind, ())]
+
+        def after_frame(done: int) -> None:
+            if done == 1:
                 _fault_hook()
+
+        files = compute_and_write(
+            computer, task.frames, writers_of, timer, tag=task.tag, after_frame=after_frame
+        )
     return ChunkResult(task.frames, tuple(files), timer.as_dict())
 
 

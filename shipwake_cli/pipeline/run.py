@@ -21,6 +21,7 @@ from shipwake_cli.io.manifest import (
 )
 from shipwake_cli.io.writers import RunContext, Writer, describe, enabled_writers, shared_files
 from shipwake_cli.pipeline.compute import FrameComputer, simulated_parts
+from shipwake_cli.pipeline.frame_loop import compute_and_write
 from shipwake_cli.pipeline.ships import hull_meshes
 from shipwake_cli.pipeline.timing import StageTimer
 from shipwake_cli.scenario.model import Scenario
@@ -120,16 +121,16 @@ def execute(plan: RunPlan, progress: Progress | None = None) -> RunReport:
     """Compute and write the planned frames; then the writers' final files and the manifest."""
     timer = StageTimer()
     computer = FrameComputer(plan.scenario, timer)
-    files: list[WrittenFile] = []
     total = len(plan.compute)
-    for done, number in enumerate(plan.compute, start=1):
-        frame = computer.compute(number)
-        for writer in plan.writers:
-            if writes_frame(plan, writer, number):
-                with timer.stage(writer.kind):
-                    files.extend(writer.write_frame(frame))
+
+    def writers_of(number: int) -> list[Writer]:
+        return [w for w in plan.writers if writes_frame(plan, w, number)]
+
+    def after_frame(done: int) -> None:
         if progress is not None:
             progress(done, total)
+
+    files = compute_and_write(computer, plan.compute, writers_of, timer, after_frame=after_frame)
     return finish_run(plan, files, timer)
 
 
