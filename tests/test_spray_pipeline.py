@@ -105,3 +105,29 @@ def test_bad_spray_keys_are_refused_where_they_are(tmp_path, extra, field):
         scenario(tmp_path, extra)
     assert err.value.field.startswith(field)
     assert err.value.location.line >= 14
+
+
+def test_preview_lookback_takes_the_ocean_alone(tmp_path):
+    """lookback_waves=False: the frame itself is exact; earlier surfaces are the ocean only."""
+    text = SCENARIO.format(extra="").replace(
+        "ocean: {spectrum: none}",
+        "ocean: {spectrum: pierson-moskowitz, wind_speed: 8.0, tile_size: 200.0, tile_cells: 64}",
+    )
+    text = text.replace("wake: {model: none, stern_foam: {enabled: false}}", "wake: {model: kelvin}")
+    path = tmp_path / "k.yaml"
+    path.write_text(text)
+    sc = load_scenario(path)
+    exact, quick = FrameComputer(sc), FrameComputer(sc, lookback_waves=False)
+    a, b = exact.compute(20), quick.compute(20)
+    assert float(np.abs(a.surface.wake).max()) > 0.05  # the ship waves are there
+    np.testing.assert_array_equal(a.surface.wake, b.surface.wake)
+    np.testing.assert_array_equal(a.surface.height, b.surface.height)
+    ocean_only = quick.ocean.height_on_grid(quick.grid, sc.time.time_s(10))
+    np.testing.assert_array_equal(quick.heights.height(10), ocean_only)
+    assert not np.array_equal(exact.heights.height(10), ocean_only)
+    # the droplets are the same ones, launched from heights within the ship waves' size
+    sa, sb = a.spray[0], b.spray[0]
+    common, ia, ib = np.intersect1d(sa.ids, sb.ids, return_indices=True)
+    assert len(common) >= 0.9 * max(len(sa.ids), len(sb.ids))
+    dz = np.abs(sa.positions_m[ia, 2] - sb.positions_m[ib, 2])
+    assert float(np.median(dz)) < float(np.abs(a.surface.wake).max())

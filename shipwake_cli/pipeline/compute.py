@@ -43,12 +43,24 @@ class FrameComputer:
 
     fft_workers : threads per inverse FFT (-1: every core; a task of a
         distributed run sharing a machine with others uses fewer)
+    lookback_waves : whether the surfaces of the frames before the first one
+        computed, which the spray looks back at, include the ship waves (runs:
+        always). ``False`` (previews) takes the ocean alone there: a few
+        milliseconds per frame instead of a wake evaluation per ship, and
+        droplets born before the first frame launch and land as if on the sea
+        without the ships' waves.
     """
 
     def __init__(
-        self, scenario: Scenario, timer: StageTimer | None = None, fft_workers: int = -1
+        self,
+        scenario: Scenario,
+        timer: StageTimer | None = None,
+        fft_workers: int = -1,
+        *,
+        lookback_waves: bool = True,
     ) -> None:
         self.scenario = scenario
+        self.lookback_waves = lookback_waves
         self.grid = scenario.domain.grid()
         self.tracks = build_tracks(scenario.ships)
         self.timer = timer or StageTimer()
@@ -108,12 +120,13 @@ class FrameComputer:
         """The spray's look-back: the height (ocean plus waves) of another frame.
 
         The same values as ``surface_fields(frame).height``, without the ocean's
-        displacement and foam nobody looks at (one inverse FFT, not six).
+        displacement and foam nobody looks at (one inverse FFT, not six); the
+        ocean alone when ``lookback_waves`` is off.
         """
         t = self.scenario.time.time_s(frame)
         with self.timer.stage("ocean"):
             ocean = self.ocean.height_on_grid(self.grid, t)
-        return ocean + self._waves(frame)
+        return ocean + self._waves(frame) if self.lookback_waves else ocean
 
     def _prefetch(self, frame: int) -> bool:
         """Whether to compute the look-back surfaces before ``frame``, oldest first.

@@ -90,7 +90,7 @@ class ScenarioSource:
         self.cell_m = cell_m if cell_m is not None else preview_cell_m(scenario.domain)
         domain = dataclasses.replace(scenario.domain, cell=self.cell_m)
         self.scenario: Scenario = dataclasses.replace(scenario, domain=domain)
-        self.computer = FrameComputer(self.scenario)
+        self.computer = FrameComputer(self.scenario, lookback_waves=False)
         self.time = scenario.time
         grid = self.computer.grid
         self.label = f"{path} ({grid.nx} x {grid.ny} grid of {self.cell_m:g} m cells)"
