@@ -113,7 +113,9 @@ def test_preview_lookback_takes_the_ocean_alone(tmp_path):
         "ocean: {spectrum: none}",
         "ocean: {spectrum: pierson-moskowitz, wind_speed: 8.0, tile_size: 200.0, tile_cells: 64}",
     )
-    text = text.replace("wake: {model: none, stern_foam: {enabled: false}}", "wake: {model: kelvin}")
+    text = text.replace(
+        "wake: {model: none, stern_foam: {enabled: false}}", "wake: {model: kelvin}"
+    )
     path = tmp_path / "k.yaml"
     path.write_text(text)
     sc = load_scenario(path)
