@@ -16,8 +16,7 @@ wake and spray as world disp and foam maps: five 1024^2 half-float EXR per
 frame against Blender's three. Runs once in one process and once with
 ``--workers N`` (a Dask LocalCluster of N processes) if Dask is installed.
 The parts shipwake simulated (ocean, wake, spray) come from its ``--json``
-report and are printed: the wake is "not simulated yet" until the Kelvin wake
-is merged; the benchmark includes it by itself once it is.
+report and are printed beside the timings.
 
 Both sides are timed the same way: the wall time of the whole command,
 startup included, repeated ``--repeats`` times in interleaved order (B, S, S2,

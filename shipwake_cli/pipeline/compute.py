@@ -77,7 +77,7 @@ class FrameComputer:
             self.spray = SprayStage(scenario, self.tracks, self.grid, self.heights)
 
     def parts(self) -> dict[str, str]:
-        """Status of each physical part: simulated, off (by the scenario), or not yet."""
+        """Status of each physical part: simulated, or off (by the scenario)."""
         return simulated_parts(self.scenario)
 
     def ship_states(self, t_s: float) -> tuple[ShipState, ...]:
