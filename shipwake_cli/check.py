@@ -21,6 +21,7 @@ from __future__ import annotations
 import re
 import time
 from collections import defaultdict
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path, PurePosixPath
 from typing import Any
@@ -31,6 +32,7 @@ from shipwake_cli.frame import SURFACE_CHANNELS
 from shipwake_cli.io import exr
 from shipwake_cli.io.atomic import sha256_file
 from shipwake_cli.io.manifest import MANIFEST_NAME, Manifest, WrittenFile
+from shipwake_cli.pipeline.frames import parse_frames_between
 
 BLENDER_CHANNELS = ("A", "B", "G", "R")
 BLENDER_MAP = re.compile(r"^(disp|normal|foam)_-?\d+\.exr$")
@@ -106,10 +108,12 @@ def _family(rel: str, frame: int) -> tuple[str, int] | None:
     return None
 
 
-def check_frames(manifest: Manifest) -> list[Failure]:
-    """Every scenario frame complete, and every per-frame family has all complete frames."""
+def check_frames(manifest: Manifest, wanted: Sequence[int] | None = None) -> list[Failure]:
+    """The wanted frames (default: every scenario frame) complete, and every
+    per-frame family has a file for every complete frame."""
     out = []
-    wanted = range(manifest.start_frame, manifest.start_frame + manifest.frame_count)
+    if wanted is None:
+        wanted = range(manifest.start_frame, manifest.start_frame + manifest.frame_count)
     missing = sorted(set(wanted) - set(manifest.frames))
     if missing:
         shown = ", ".join(map(str, missing[:5])) + (" ..." if len(missing) > 5 else "")
@@ -196,18 +200,24 @@ def check_contents(outdir: Path, manifest: Manifest, skip: set[str]) -> list[Fai
     return out
 
 
-def check_outdir(outdir: Path) -> CheckReport:
-    """Every check on the outputs in ``outdir``."""
+def check_outdir(outdir: Path, frames: str | None = None) -> CheckReport:
+    """Every check on the outputs in ``outdir``.
+
+    frames : a frame range (``1-50``): only these frames must be complete
+        (default: every frame of the scenario); every file recorded is checked
+    """
     start = time.perf_counter()
     report = CheckReport(outdir)
     manifest, failures = load_manifest(outdir)
     report.failures += failures
     if manifest is not None:
+        first, last = manifest.start_frame, manifest.start_frame + manifest.frame_count - 1
+        wanted = None if frames is None else parse_frames_between(frames, first, last)
         report.frames = len(manifest.frames)
         report.files_checked = len(manifest.files)
         hashes = check_hashes(outdir, manifest.files)
         report.failures += hashes
-        report.failures += check_frames(manifest)
+        report.failures += check_frames(manifest, wanted)
         missing = {f.file for f in hashes if f.problem == "missing"}
         report.failures += check_contents(outdir, manifest, missing)
     report.seconds = time.perf_counter() - start

@@ -165,3 +165,19 @@ def test_manifest_hashes_match_the_files(clean):
     assert manifest is not None
     for f in manifest.files:
         assert sha256_file(clean[False] / f.path) == f.sha256
+
+
+def test_frames_option_checks_a_partial_run(tmp_path, capsys):
+    """A run of some frames passes `check --frames` for them, and fails for the rest."""
+    text = BASE_SCENARIO.format(frames=6, start=1, outputs=OUTPUTS % "false")
+    scenario = tmp_path / "part.yaml"
+    scenario.write_text(text)
+    outdir = tmp_path / "part"
+    assert main(["run", str(scenario), "-o", str(outdir), "--frames", "2-3", "-q"]) == 0
+    assert main(["check", str(outdir)]) == 1
+    assert "4 frames not complete: 1, 4, 5, 6" in capsys.readouterr().out
+    assert main(["check", str(outdir), "--frames", "2-3"]) == 0
+    assert main(["check", str(outdir), "--frames", "2-4"]) == 1
+    assert "1 frames not complete: 4" in capsys.readouterr().out
+    assert main(["check", str(outdir), "--frames", "5-9"]) == 2
+    assert "outside the scenario's frames 1-6" in capsys.readouterr().err

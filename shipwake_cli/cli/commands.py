@@ -58,6 +58,11 @@ def add_commands(sub: Any) -> None:
         "check", help="re-read a run's outputs: hashes, frames, EXR and USD contents (for CI)"
     )
     check.add_argument("outdir", type=Path, help="output folder of a run")
+    check.add_argument(
+        "--frames",
+        metavar="RANGE",
+        help=f"only these frames must be complete ({RANGE_HELP}; default: every frame)",
+    )
     check.add_argument("--json", action="store_true", help="print one JSON document on stdout")
     check.set_defaults(handler=cmd_check)
 
@@ -151,7 +156,7 @@ def cmd_schema(args: argparse.Namespace, console: Console) -> None:
 def cmd_check(args: argparse.Namespace, console: Console) -> None:
     from shipwake_cli.check import check_outdir
 
-    report = check_outdir(args.outdir)
+    report = check_outdir(args.outdir, args.frames)
     if args.json:
         console.json(report.to_json())
     else:

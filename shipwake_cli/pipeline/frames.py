@@ -21,6 +21,11 @@ def parse_frame_range(text: str, time: TimeSpec) -> tuple[int, ...]:
     fileseq's other syntax is refused rather than misread: ``:`` (staggered
     order), ``y`` (inverted steps) and ``#``/``@`` padding have no meaning here.
     """
+    return parse_frames_between(text, time.start_frame, time.last_frame)
+
+
+def parse_frames_between(text: str, first: int, last: int) -> tuple[int, ...]:
+    """:func:`parse_frame_range` against the frames ``first`` to ``last`` (inclusive)."""
     cleaned = text.replace(" ", "")
     if not _FRAME_RANGE.match(cleaned):
         raise UsageError(f"--frames: {text!r} is not a frame range (use {RANGE_HELP})")
@@ -28,11 +33,10 @@ def parse_frame_range(text: str, time: TimeSpec) -> tuple[int, ...]:
         frames = sorted(set(fileseq.FrameSet(cleaned)))
     except fileseq.ParseException as exc:  # pragma: no cover - the regex admits only valid text
         raise UsageError(f"--frames: {text!r}: {exc}") from None
-    outside = [f for f in frames if not time.start_frame <= f <= time.last_frame]
+    outside = [f for f in frames if not first <= f <= last]
     if outside:
         raise UsageError(
-            f"--frames: frame {outside[0]} is outside the scenario's frames "
-            f"{time.start_frame}-{time.last_frame}"
+            f"--frames: frame {outside[0]} is outside the scenario's frames {first}-{last}"
         )
     return tuple(int(f) for f in frames)
 
