@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from shipwake_cli.frame import Frame, ShipState, SurfaceFields
+from shipwake_cli.pipeline.lookback import heights_in_parallel, helper_count
 from shipwake_cli.pipeline.ocean_stage import OceanStage
 from shipwake_cli.pipeline.ships import build_tracks
 from shipwake_cli.pipeline.spray_stage import (
@@ -73,7 +74,7 @@ class FrameComputer:
             params = spray_params(scenario.spray)
             keep = cache_size(frames_looked_back(params, scenario.time), self.grid.shape)
             self.lookback = earlier_frames_sampled(params, scenario.time)
-            self.heights = HeightFieldCache(self.grid, self._height_field, keep)
+            self.heights = HeightFieldCache(self.grid, self.height_field, keep)
             self.spray = SprayStage(scenario, self.tracks, self.grid, self.heights)
 
     def parts(self) -> dict[str, str]:
@@ -116,7 +117,7 @@ class FrameComputer:
             foam=foam,
         )
 
-    def _height_field(self, frame: int) -> np.ndarray:
+    def height_field(self, frame: int) -> np.ndarray:
         """The spray's look-back: the height (ocean plus waves) of another frame.
 
         The same values as ``surface_fields(frame).height``, without the ocean's
@@ -141,14 +142,22 @@ class FrameComputer:
             return False
         return self.heights.maxsize > self.lookback
 
+    def _look_back(self, frame: int) -> None:
+        """The surfaces the droplets' lives span, oldest first (a stepped wave model
+        then only moves forward), over helper processes when that pays."""
+        missing = [k for k in range(frame - self.lookback, frame) if k not in self.heights]
+        helpers = helper_count(self.scenario, len(missing))
+        if helpers:
+            heights_in_parallel(self, missing, helpers, self.heights.put)
+            return
+        for earlier in missing:
+            self.heights.height(earlier)
+
     def compute(self, frame: int) -> Frame:
         """Everything for ``frame``."""
         t = self.scenario.time.time_s(frame)
         if self.spray is not None and self._prefetch(frame):
-            # the surfaces the droplets' lives span, oldest first (a stepped wave
-            # model then only moves forward)
-            for earlier in range(frame - self.lookback, frame):
-                self.heights.height(earlier)
+            self._look_back(frame)
         self._last_frame = frame
         surface = self.surface_fields(frame)
         spray = ()

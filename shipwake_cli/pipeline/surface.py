@@ -56,6 +56,9 @@ class HeightFieldCache:
         while len(self._fields) > self.maxsize:
             self._fields.popitem(last=False)
 
+    def __contains__(self, frame: int) -> bool:
+        return frame in self._fields
+
     def height(self, frame: int) -> np.ndarray:
         """The height field of ``frame``."""
         if frame in self._fields:
