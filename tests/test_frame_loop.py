@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from shipwake_cli.io.atomic import temp_path_for
+from shipwake_cli.io.atomic import temp_path_for, temp_tag
 from shipwake_cli.io.manifest import WrittenFile
 from shipwake_cli.pipeline.frame_loop import compute_and_write
 from shipwake_cli.pipeline.timing import StageTimer
@@ -84,6 +84,7 @@ def test_progress_after_each_written_frame_and_temp_tag_on_writer_thread():
     def after(done: int) -> None:
         seen.append((done, sum(1 for kind, _ in log if kind == "write")))
 
-    run(FakeComputer(log), writer, [1, 2, 3], tag="run42", after_frame=after)
+    with temp_tag("run42"):
+        run(FakeComputer(log), writer, [1, 2, 3], after_frame=after)
     assert seen == [(1, 1), (2, 2), (3, 3)]
     assert all(".run42-" in name for name in writer.temp_names)

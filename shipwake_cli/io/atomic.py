@@ -13,35 +13,37 @@ from __future__ import annotations
 import hashlib
 import os
 import secrets
-import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from contextvars import ContextVar
 from pathlib import Path
 
 _LIVE_TEMPS: set[Path] = set()
-_TAG = threading.local()
+_TAG: ContextVar[str] = ContextVar("shipwake_temp_tag", default="")
 
 
 @contextmanager
 def temp_tag(tag: str) -> Iterator[None]:
-    """Put ``tag`` into the temp names this thread makes (``.<name>.<tag>-<pid>...``).
+    """Put ``tag`` into the temp names made in this context (``.<name>.<tag>-<pid>...``).
 
     A task of a distributed run tags its temp files with the run's tag, so
     the run's client can remove those a killed task left behind
-    (:func:`remove_tagged_temps`) without touching another run's.
+    (:func:`remove_tagged_temps`) without touching another run's. The tag is
+    a context variable: each thread of a Dask worker has its own, and work
+    handed to another thread in a copied context (the frame loop's writer)
+    keeps it.
     """
-    previous = getattr(_TAG, "value", "")
-    _TAG.value = f"{tag}-"
+    token = _TAG.set(f"{tag}-")
     try:
         yield
     finally:
-        _TAG.value = previous
+        _TAG.reset(token)
 
 
 def temp_path_for(final: Path) -> Path:
     """A unique hidden temp name beside ``final`` that keeps its suffix."""
     token = secrets.token_hex(4)
-    tag = getattr(_TAG, "value", "")
+    tag = _TAG.get()
     return final.with_name(f".{final.stem}.{tag}{os.getpid()}.{token}.tmp{final.suffix}")
 
 

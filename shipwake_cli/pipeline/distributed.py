@@ -163,9 +163,7 @@ def run_chunk(task: ChunkTask) -> ChunkResult:
             if done == 1:
                 _fault_hook()
 
-        files = compute_and_write(
-            computer, task.frames, writers_of, timer, tag=task.tag, after_frame=after_frame
-        )
+        files = compute_and_write(computer, task.frames, writers_of, timer, after_frame=after_frame)
     return ChunkResult(task.frames, tuple(files), timer.as_dict())
 
 

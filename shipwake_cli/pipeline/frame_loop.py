@@ -10,6 +10,8 @@ the frame being computed alongside has finished.
 
 The writer stages' seconds (``exr``, ``usd``) are measured on the writer
 thread, so with the overlap the stages add up to more than the wall time.
+Each write runs in a copy of the caller's context, so context variables
+(the temp-file tag of a distributed task) hold there as they do here.
 """
 
 from __future__ import annotations
@@ -17,10 +19,9 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Iterable
 from concurrent.futures import Future, ThreadPoolExecutor
-from contextlib import nullcontext
+from contextvars import copy_context
 
 from shipwake_cli.frame import Frame
-from shipwake_cli.io.atomic import temp_tag
 from shipwake_cli.io.manifest import WrittenFile
 from shipwake_cli.io.writers import Writer
 from shipwake_cli.pipeline.compute import FrameComputer
@@ -32,15 +33,14 @@ WritersOf = Callable[[int], list[Writer]]
 Written = tuple[list[WrittenFile], dict[str, float]]
 
 
-def _write(frame: Frame, writers: list[Writer], tag: str | None) -> Written:
+def _write(frame: Frame, writers: list[Writer]) -> Written:
     """Hand ``frame`` to ``writers`` in order (on the writer thread)."""
     files: list[WrittenFile] = []
     seconds: dict[str, float] = {}
-    with temp_tag(tag) if tag is not None else nullcontext():
-        for writer in writers:
-            start = time.perf_counter()
-            files.extend(writer.write_frame(frame))
-            seconds[writer.kind] = seconds.get(writer.kind, 0.0) + time.perf_counter() - start
+    for writer in writers:
+        start = time.perf_counter()
+        files.extend(writer.write_frame(frame))
+        seconds[writer.kind] = seconds.get(writer.kind, 0.0) + time.perf_counter() - start
     return files, seconds
 
 
@@ -50,12 +50,10 @@ def compute_and_write(
     writers_of: WritersOf,
     timer: StageTimer,
     *,
-    tag: str | None = None,
     after_frame: Callable[[int], None] | None = None,
 ) -> list[WrittenFile]:
     """Compute ``numbers`` in order, writing each frame while the next is computed.
 
-    tag : put into the writers' temp file names (:func:`~shipwake_cli.io.atomic.temp_tag`)
     after_frame : called with the count of frames written so far, after each
         frame's files are in place (progress bars, fault injection)
     Returns the files written, in frame order.
@@ -78,7 +76,7 @@ def compute_and_write(
             frame = computer.compute(number)
             if pending is not None:
                 collect(pending)
-            pending = pool.submit(_write, frame, writers_of(number), tag)
+            pending = pool.submit(copy_context().run, _write, frame, writers_of(number))
         if pending is not None:
             collect(pending)
     return files
