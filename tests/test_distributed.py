@@ -25,7 +25,8 @@ import pytest
 from shipwake_cli.cli.app import main
 from shipwake_cli.io import exr
 from shipwake_cli.io.manifest import read_manifest
-from shipwake_cli.pipeline.distributed import FAULT_ENV, split_chunks
+from shipwake_cli.pipeline.distributed import FAULT_ENV
+from shipwake_cli.pipeline.frames import split_chunks
 from tests.conftest import REPO, run_cli
 
 distributed = pytest.importorskip("distributed")

@@ -10,6 +10,7 @@ import pytest
 
 from shipwake_cli.pipeline import lookback
 from shipwake_cli.pipeline.compute import FrameComputer
+from shipwake_cli.pipeline.frames import split_chunks
 from shipwake_cli.scenario.loader import load_scenario
 
 SCENARIO = """\
@@ -34,11 +35,11 @@ def scenario(tmp_path: Path):
     return load_scenario(path)
 
 
-def test_split_parts_contiguous_and_even():
-    parts = lookback.split_parts(list(range(-95, 1)), 3)
+def test_look_back_parts_contiguous_and_even():
+    parts = split_chunks(tuple(range(-95, 1)), 3)
     assert [len(p) for p in parts] == [32, 32, 32]
     assert [k for p in parts for k in p] == list(range(-95, 1))
-    assert lookback.split_parts([1, 2, 3], 2) in ([[1], [2, 3]], [[1, 2], [3]])
+    assert split_chunks((1, 2, 3), 2) in ([(1,), (2, 3)], [(1, 2), (3,)])
 
 
 def test_helpers_only_where_they_pay(scenario, monkeypatch):

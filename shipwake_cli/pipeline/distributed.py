@@ -26,7 +26,6 @@ never cross a process boundary: tasks import pxr themselves and return paths and
 
 from __future__ import annotations
 
-import itertools
 import logging
 import os
 import secrets
@@ -43,7 +42,7 @@ from shipwake_cli.io.manifest import WrittenFile
 from shipwake_cli.io.writers import RunContext, Writer, enabled_writers
 from shipwake_cli.pipeline.compute import FrameComputer
 from shipwake_cli.pipeline.frame_loop import compute_and_write
-from shipwake_cli.pipeline.frames import contiguous_chunks
+from shipwake_cli.pipeline.frames import split_chunks
 from shipwake_cli.pipeline.run import Progress, RunPlan, RunReport, finish_run, writes_frame
 from shipwake_cli.pipeline.ships import hull_meshes
 from shipwake_cli.pipeline.timing import StageTimer
@@ -99,28 +98,6 @@ class ChunkResult:
     frames: tuple[int, ...]
     files: tuple[WrittenFile, ...]
     seconds: dict[str, float]
-
-
-def split_chunks(frames: tuple[int, ...], count: int) -> list[tuple[int, ...]]:
-    """Contiguous chunks of ``frames`` (ascending), about ``count`` of them, as even as can be.
-
-    Every run of consecutive frames is one chunk or more; the longest are
-    split (into near-equal parts) until there are ``count`` chunks or every
-    chunk is one frame. Few long chunks keep the spray's look-back (the
-    surfaces of the frames before a chunk's first) a small part of the work.
-    """
-    runs = [list(c) for c in contiguous_chunks(tuple(frames))]
-    pieces = [1] * len(runs)
-    while runs and sum(pieces) < count:
-        i = max(range(len(runs)), key=lambda k: len(runs[k]) / pieces[k])
-        if len(runs[i]) <= pieces[i]:
-            break
-        pieces[i] += 1
-    chunks: list[tuple[int, ...]] = []
-    for run, n in zip(runs, pieces, strict=True):
-        bounds = [round(k * len(run) / n) for k in range(n + 1)]
-        chunks += [tuple(run[a:b]) for a, b in itertools.pairwise(bounds) if b > a]
-    return chunks
 
 
 def _fft_workers(task: ChunkTask) -> int:

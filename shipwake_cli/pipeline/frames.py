@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import re
 
 import fileseq
@@ -54,3 +55,25 @@ def contiguous_chunks(frames: tuple[int, ...]) -> list[tuple[int, ...]]:
         else:
             chunks.append([f])
     return [tuple(c) for c in chunks]
+
+
+def split_chunks(frames: tuple[int, ...], count: int) -> list[tuple[int, ...]]:
+    """Contiguous chunks of ``frames`` (ascending), about ``count`` of them, as even as can be.
+
+    Every run of consecutive frames is one chunk or more; the longest are
+    split (into near-equal parts) until there are ``count`` chunks or every
+    chunk is one frame. Few long chunks keep the spray's look-back (the
+    surfaces of the frames before a chunk's first) a small part of the work.
+    """
+    runs = [list(c) for c in contiguous_chunks(tuple(frames))]
+    pieces = [1] * len(runs)
+    while runs and sum(pieces) < count:
+        i = max(range(len(runs)), key=lambda k: len(runs[k]) / pieces[k])
+        if len(runs[i]) <= pieces[i]:
+            break
+        pieces[i] += 1
+    chunks: list[tuple[int, ...]] = []
+    for run, n in zip(runs, pieces, strict=True):
+        bounds = [round(k * len(run) / n) for k in range(n + 1)]
+        chunks += [tuple(run[a:b]) for a, b in itertools.pairwise(bounds) if b > a]
+    return chunks

@@ -21,7 +21,6 @@ helper count (0: none).
 
 from __future__ import annotations
 
-import itertools
 import multiprocessing
 import os
 import signal
@@ -31,6 +30,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from shipwake_cli.pipeline.frames import split_chunks
 from shipwake_cli.pipeline.timing import StageTimer
 from shipwake_cli.scenario.model import Scenario
 
@@ -57,12 +57,6 @@ def helper_count(scenario: Scenario, n_frames: int) -> int:
         return 0
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     return max(0, min((cores or 1) - 1, MAX_HELPERS, n_frames // (MIN_FRAMES // 2) - 1))
-
-
-def split_parts(frames: Sequence[int], parts: int) -> list[list[int]]:
-    """``frames`` in ``parts`` contiguous runs of nearly equal length, oldest first."""
-    bounds = np.linspace(0, len(frames), parts + 1).round().astype(int)
-    return [list(frames[a:b]) for a, b in itertools.pairwise(bounds)]
 
 
 _COMPUTER: FrameComputer | None = None
@@ -92,7 +86,7 @@ def heights_in_parallel(
 ) -> None:
     """Compute the heights of ``frames`` (ascending) with ``helpers`` processes and hand
     each to ``put`` oldest first; the helpers' stage seconds go to the computer's timer."""
-    parts = split_parts(frames, helpers + 1)
+    parts = split_chunks(tuple(frames), helpers + 1)
     context = multiprocessing.get_context("spawn")
     pool = ProcessPoolExecutor(
         helpers,
