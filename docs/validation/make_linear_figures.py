@@ -158,10 +158,7 @@ def max_amplitude_angles(
     )
     params = LinearParams(damping_per_s=eps, rho_kg_m3=RHO, wrap_tolerance=1e-2)
     h = LinearWake(grid, [ship], params).advance_to(0.0)
-    xs, ys = wm.ship_frame_m(grid, np.zeros(2), 0.0)
-    r = np.hypot(xs, ys)
-    alpha = np.degrees(np.arctan2(np.abs(ys), -xs))
-    sel = (r >= r1) & (r <= r2) & (alpha < 25.0) & (ys >= 0)
+    xs, ys, sel = wm.port_sector_m(grid, np.zeros(2), 0.0, (r1, r2), 25.0)
     out = [wm.peak_angle_deg(*wm.angular_amplitude(xs[sel], ys[sel], h[sel], window_b))]
     for damping in (eps, 0.0):
         ref = deep_wave_height_m(

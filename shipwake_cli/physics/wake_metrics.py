@@ -16,6 +16,8 @@ In the ship's frame (the linear-model checks):
 
 * ``ship_frame_m``: every pixel's coordinates in the ship's frame (x forward,
   y to port).
+* ``port_sector_m``: the pixels on the port side behind the ship within a
+  distance window and an angle from the track (where the angular checks look).
 * ``centreline_wavelength_m``: the transverse wavelength, from the zero
   crossings of the height along the track behind the ship (a least-squares
   line through crossing number against distance; its slope is lambda / 2).
@@ -148,6 +150,23 @@ def ship_frame_m(
     dx, dy = xw - position_m[0], yw - position_m[1]
     c, s = np.cos(heading_rad), np.sin(heading_rad)
     return c * dx + s * dy, -s * dx + c * dy
+
+
+def port_sector_m(
+    grid: Grid,
+    position_m: np.ndarray,
+    heading_rad: float,
+    r_window_m: tuple[float, float],
+    max_angle_deg: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Ship-frame (x, y) of every pixel and the mask of those in the port sector:
+    r1 <= r <= r2 from the ship, y >= 0, and alpha = atan2(|y|, -x) below
+    ``max_angle_deg``. Three (ny, nx) arrays (metres, metres, bool)."""
+    xs, ys = ship_frame_m(grid, position_m, heading_rad)
+    r = np.hypot(xs, ys)
+    alpha = np.degrees(np.arctan2(np.abs(ys), -xs))
+    r1, r2 = r_window_m
+    return xs, ys, (r >= r1) & (r <= r2) & (alpha < max_angle_deg) & (ys >= 0)
 
 
 def centreline_wavelength_m(

@@ -205,10 +205,7 @@ def _max_amplitude_angles(froude, window_b, cells_per_b, eps):
     )
     params = LinearParams(damping_per_s=eps, rho_kg_m3=RHO_WORKED, wrap_tolerance=1e-2)
     height = straight_wake(grid, ship, params)
-    xs, ys = wm.ship_frame_m(grid, np.zeros(2), 0.0)
-    r = np.hypot(xs, ys)
-    alpha = np.degrees(np.arctan2(np.abs(ys), -xs))
-    sel = (r >= r1) & (r <= r2) & (alpha < 25.0) & (ys >= 0)
+    xs, ys, sel = wm.port_sector_m(grid, np.zeros(2), 0.0, (r1, r2), 25.0)
     ref = deep_wave_height_m(
         xs[sel], ys[sel], speed, b, b, "gaussian", 100.0, RHO_WORKED, eps, n_nodes=4001
     )
