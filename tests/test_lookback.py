@@ -54,6 +54,8 @@ def test_helpers_only_where_they_pay(scenario, monkeypatch):
     assert lookback.helper_count(scenario, 96) == 0
     monkeypatch.setenv(lookback.PROCESSES_ENV, "2")
     assert lookback.helper_count(scenario, 96) == 2
+    assert lookback.helper_count(scenario, 96, with_waves=False) == 0  # a preview's ocean alone
+    assert lookback.helper_count(dataclasses.replace(scenario, wake=linear), 96) == 0
 
 
 def test_frame_alone_with_helpers_equals_the_sequential_frame(scenario, monkeypatch):

@@ -146,7 +146,7 @@ class FrameComputer:
         """The surfaces the droplets' lives span, oldest first (a stepped wave model
         then only moves forward), over helper processes when that pays."""
         missing = [k for k in range(frame - self.lookback, frame) if k not in self.heights]
-        helpers = helper_count(self.scenario, len(missing))
+        helpers = helper_count(self.scenario, len(missing), self.lookback_waves)
         if helpers:
             heights_in_parallel(self, missing, helpers, self.heights.put)
             return

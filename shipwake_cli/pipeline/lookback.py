@@ -16,7 +16,7 @@ cannot be split; the ocean alone costs less than starting a process), at
 least :data:`MIN_FRAMES` surfaces, at least two cores available to this
 process, and not inside a daemon process (a Dask worker, whose chunks are
 already spread over processes). ``SHIPWAKE_LOOKBACK_PROCESSES`` overrides the
-helper count (0: none).
+helper count (0: none) where helpers can be used at all.
 """
 
 from __future__ import annotations
@@ -46,14 +46,18 @@ PROCESSES_ENV = "SHIPWAKE_LOOKBACK_PROCESSES"
 Heights = tuple[list[np.ndarray], dict[str, float]]
 
 
-def helper_count(scenario: Scenario, n_frames: int) -> int:
-    """How many helper processes to compute ``n_frames`` look-back surfaces with."""
+def helper_count(scenario: Scenario, n_frames: int, with_waves: bool = True) -> int:
+    """How many helper processes to compute ``n_frames`` look-back surfaces with.
+
+    with_waves : whether the surfaces include the ship waves (without them,
+        as in a preview, the ocean alone costs less than starting a helper)
+    """
+    if not with_waves or scenario.wake.model != "kelvin" or not scenario.ships:
+        return 0
     forced = os.environ.get(PROCESSES_ENV)
     if forced is not None and forced.strip().isdigit():
         return min(int(forced), max(n_frames - 1, 0))
-    if scenario.wake.model != "kelvin" or not scenario.ships or n_frames < MIN_FRAMES:
-        return 0
-    if multiprocessing.current_process().daemon:
+    if n_frames < MIN_FRAMES or multiprocessing.current_process().daemon:
         return 0
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     return max(0, min((cores or 1) - 1, MAX_HELPERS, n_frames // (MIN_FRAMES // 2) - 1))
