@@ -60,3 +60,20 @@ def test_a_key_that_reaches_nothing_is_an_error():
     with pytest.raises(TypeError, match="colour"):
         physics_params(Params, Spec())
     assert physics_params(Params, Spec(), ignore=("colour",)).speed_mps == 1.0
+
+
+@pytest.mark.parametrize(
+    ("spec_cls", "mapper", "skip"), SECTIONS, ids=lambda x: getattr(x, "__name__", "")
+)
+def test_scenario_defaults_are_the_physics_defaults(spec_cls, mapper, skip):
+    """The scenario's defaults (from the schema) and the physics modules' own
+    defaults are written in two places; they must stay the same numbers."""
+    from_scenario = mapper(spec_cls())
+    assert from_scenario == type(from_scenario)()
+
+
+def test_ocean_defaults_are_the_physics_defaults():
+    from shipwake_cli.physics.ocean import OceanParams
+    from shipwake_cli.pipeline.ocean_stage import ocean_params
+
+    assert ocean_params(model.OceanSpec(), seed=0) == OceanParams()
