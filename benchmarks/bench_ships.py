@@ -122,9 +122,13 @@ def goal_eval(cells: int) -> list[str]:
 
     from shipwake_cli.grid import Grid
     from shipwake_cli.physics.hull import HullDims
-    from shipwake_cli.physics.kelvin import KelvinParams, kelvin_wake_m
-    from shipwake_cli.physics.kelvin_pattern import KelvinShip
-    from shipwake_cli.physics.stern_foam import SternFoamParams, stern_foam
+    from shipwake_cli.physics.kelvin import (
+        KelvinParams,
+        KelvinShip,
+        SternFoamParams,
+        kelvin_wake_m,
+        stern_foam,
+    )
     from shipwake_cli.physics.track import Track
     from shipwake_cli.ship_types import SHIP_TYPES
 

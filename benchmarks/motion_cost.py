@@ -20,7 +20,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from shipwake_cli.physics.motion import ResponseCoefficients, response  # noqa: E402
-from shipwake_cli.physics.wave_modes import tile_modes  # noqa: E402
+from shipwake_cli.physics.ocean import tile_modes  # noqa: E402
 from shipwake_cli.pipeline.motion_stage import rao_model  # noqa: E402
 from shipwake_cli.pipeline.ocean_stage import OceanStage  # noqa: E402
 from shipwake_cli.scenario.loader import load_scenario  # noqa: E402

@@ -7,7 +7,7 @@ import pytest
 import trimesh
 
 from shipwake_cli.io.writers import RunContext
-from shipwake_cli.physics.kelvin_geometry import open_sea_height_m
+from shipwake_cli.physics.kelvin import open_sea_height_m
 from shipwake_cli.pipeline.compute import FrameComputer
 from shipwake_cli.pipeline.run import plan_run
 from shipwake_cli.scenario.loader import load_scenario

@@ -24,13 +24,18 @@ from matplotlib.colors import LightSource
 
 from shipwake_cli.grid import Grid
 from shipwake_cli.hulls import proxy_hull
-from shipwake_cli.physics import kelvin_geometry as kg
-from shipwake_cli.physics import wake_metrics as wm
 from shipwake_cli.physics.constants import KELVIN_HALF_ANGLE_DEG, G
 from shipwake_cli.physics.hull import HullDims
-from shipwake_cli.physics.kelvin import KelvinParams, kelvin_layers, kelvin_wake_m
-from shipwake_cli.physics.stern_foam import SternFoamParams, stern_foam
+from shipwake_cli.physics.kelvin import (
+    KelvinParams,
+    SternFoamParams,
+    kelvin_layers,
+    kelvin_wake_m,
+    stern_foam,
+)
+from shipwake_cli.physics.kelvin import geometry as kg
 from shipwake_cli.physics.track import Track
+from shipwake_cli.validation import wake_metrics as wm
 
 HERE = Path(__file__).parent
 IMAGES = HERE / "images"

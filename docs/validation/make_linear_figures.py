@@ -18,17 +18,22 @@ import numpy as np
 import scipy.fft
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics import wake_metrics as wm
 from shipwake_cli.physics.constants import KELVIN_HALF_ANGLE_DEG, G
-from shipwake_cli.physics.linear import LinearParams, LinearWake, PressureShip, linear_wake_frames
-from shipwake_cli.physics.linear_pressure import pressure_transform
-from shipwake_cli.physics.linear_reference import (
+from shipwake_cli.physics.linear import (
+    Lattice,
+    LinearParams,
+    LinearWake,
+    PressureShip,
     deep_wave_height_m,
+    exact_step,
     finite_depth_wedge_deg,
     line_wake_m,
+    linear_wake_frames,
+    pressure_transform,
+    surface_modes,
 )
-from shipwake_cli.physics.linear_spectral import Lattice, exact_step, surface_modes
 from shipwake_cli.physics.track import Track
+from shipwake_cli.validation import wake_metrics as wm
 
 OUT = Path(__file__).resolve().parent
 RHO = 1000.0

@@ -20,8 +20,14 @@ from scipy.interpolate import RectBivariateSpline
 
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics.constants import G
-from shipwake_cli.physics.linear import LinearParams, LinearWake, PressureShip, plan_linear_wake
-from shipwake_cli.physics.linear_pressure import footprint_volume_pa_m2, pressure_transform
+from shipwake_cli.physics.linear import (
+    LinearParams,
+    LinearWake,
+    PressureShip,
+    footprint_volume_pa_m2,
+    plan_linear_wake,
+    pressure_transform,
+)
 from shipwake_cli.physics.track import Track
 
 OUT = Path(__file__).resolve().parent

@@ -2,7 +2,7 @@
 
 Run from the repository root:  python docs/validation/make_motion_figures.py
 Writes docs/validation/images/motion_*.png and docs/validation/motion_measured.json.
-The motions come from shipwake_cli's own response sum (physics/motion.py, through
+The motions come from shipwake_cli's own response sum (physics/motion/response.py, through
 the cases of tests/physics/test_motion.py) or,
 for the encounter period, from the USD a `shipwake run` wrote; the
 expectations are computed here from their formulas (Jensen, Mansour and
@@ -28,13 +28,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from shipwake_cli.physics.motion_rao import (  # noqa: E402
-    HEAVE,
-    PITCH,
-    ROLL,
-    ShipHydro,
-)
-from shipwake_cli.physics.wave_modes import concat, tile_modes  # noqa: E402
+from shipwake_cli.physics.motion import HEAVE, PITCH, ROLL, ShipHydro  # noqa: E402
+from shipwake_cli.physics.ocean import concat, tile_modes  # noqa: E402
 from shipwake_cli.pipeline.motion_stage import scenario_ship_states  # noqa: E402
 from shipwake_cli.pipeline.ocean_stage import OceanStage  # noqa: E402
 from shipwake_cli.scenario.loader import load_scenario  # noqa: E402

@@ -22,13 +22,8 @@ from scipy.integrate import quad
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))  # this checkout's package
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics import spectra
-from shipwake_cli.physics.ocean import (
-    OceanParams,
-    OceanTile,
-    mode_indices,
-    ocean_on_grid,
-)
+from shipwake_cli.physics.ocean import OceanParams, OceanTile, mode_indices, ocean_on_grid
+from shipwake_cli.physics.ocean import spectra as spectra
 
 OUT = Path(__file__).resolve().parent
 G = 9.81

@@ -24,7 +24,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics import spray as sp
-from shipwake_cli.physics import spray_emitters as em
+from shipwake_cli.physics.spray import emitters as em
 from shipwake_cli.physics.track import Track
 
 OUT = Path(__file__).resolve().parent

@@ -1,7 +1,7 @@
 """The motion stage: scenario ``ships[].motion`` -> each ship's six motions in the waves.
 
 Built once per run from the ocean tile's modes and the swell
-(:mod:`shipwake_cli.physics.wave_modes`), it gives any ship's motion at any
+(:mod:`shipwake_cli.physics.ocean.wave_modes`), it gives any ship's motion at any
 time as a pure function of the scenario (:mod:`shipwake_cli.physics.motion`).
 The spray's emitters ride the hull between frame times on cubic Hermite
 curves through the motion (values and rates) at the frame times around them,
@@ -16,11 +16,16 @@ from collections.abc import Callable
 import numpy as np
 
 from shipwake_cli.frame import ShipMotion, ShipState
-from shipwake_cli.physics.motion import HullMotion, ShipResponse, hermite
-from shipwake_cli.physics.motion_rao import ClosedFormRao, RaoModel, ShipHydro
-from shipwake_cli.physics.ocean import OceanTile
+from shipwake_cli.physics.motion import (
+    ClosedFormRao,
+    HullMotion,
+    RaoModel,
+    ShipHydro,
+    ShipResponse,
+    hermite,
+)
+from shipwake_cli.physics.ocean import OceanTile, WaveModes, concat, tile_modes
 from shipwake_cli.physics.track import Track
-from shipwake_cli.physics.wave_modes import WaveModes, concat, tile_modes
 from shipwake_cli.pipeline.params import physics_params
 from shipwake_cli.scenario.model import Scenario, ShipSpec
 

@@ -1,7 +1,7 @@
 """The ambient-sea stage: scenario ``ocean:`` -> FFT tile and swell -> fields on the world grid.
 
 The swell (``ocean.swell``) is added on the world grid, exactly at every
-point (:mod:`shipwake_cli.physics.swell`); the periodic tile of the Blender
+point (:mod:`shipwake_cli.physics.ocean.swell`); the periodic tile of the Blender
 layout's Ocean-modifier cache (:meth:`OceanStage.tile_fields`) stays the tile alone.
 """
 
@@ -18,13 +18,17 @@ from shipwake_cli.physics.ocean import (
     OceanFields,
     OceanParams,
     OceanTile,
+    SwellComponent,
+    WaveModes,
     grid_wavenumber_cut,
     ocean_height_on_grid,
     ocean_on_grid,
+    sample_periodic_at,
+    sea_height_on_grid,
+    sea_on_grid,
+    swell_height_at,
+    swell_modes,
 )
-from shipwake_cli.physics.periodic import sample_periodic_at
-from shipwake_cli.physics.swell import sea_height_on_grid, sea_on_grid, swell_height_at
-from shipwake_cli.physics.wave_modes import SwellComponent, WaveModes, swell_modes
 from shipwake_cli.scenario.model import OceanSpec
 
 
@@ -170,7 +174,7 @@ class OceanStage:
         Blender-layout bake: :class:`~shipwake_cli.frame.OceanTileFields`).
 
         Pixel [i, j] holds the sea at x = (j + 1/2) L/N, y = (i + 1/2) L/N: the
-        spectrum is shifted by half a cell (exactly, see ``physics/ocean.py``),
+        spectrum is shifted by half a cell (exactly, see ``physics/ocean/tile.py``),
         because Blender's cache reader centres each pixel in its cell.
         """
         p = self.params

@@ -14,7 +14,7 @@ import math
 from shipwake_cli.frame import SprayParticles, SurfaceFields
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics import spray as sp
-from shipwake_cli.physics.spray_foam import add_landing_foam
+from shipwake_cli.physics.spray import add_landing_foam
 from shipwake_cli.physics.track import Track
 from shipwake_cli.pipeline.motion_stage import MotionStage
 from shipwake_cli.pipeline.params import physics_params

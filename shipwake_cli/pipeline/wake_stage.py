@@ -17,11 +17,16 @@ import numpy as np
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics.constants import G
 from shipwake_cli.physics.hull import HullDims
-from shipwake_cli.physics.kelvin import KelvinParams
-from shipwake_cli.physics.kelvin_pattern import KelvinShip, in_parallel, is_stationary
+from shipwake_cli.physics.kelvin import (
+    KelvinParams,
+    KelvinShip,
+    SternFoamParams,
+    SternFoamShip,
+    in_parallel,
+    is_stationary,
+)
 from shipwake_cli.physics.linear import LinearParams, LinearWake, PressureShip
-from shipwake_cli.physics.spray_foam import combine_foam
-from shipwake_cli.physics.stern_foam import SternFoamParams, SternFoamShip
+from shipwake_cli.physics.spray import combine_foam
 from shipwake_cli.physics.track import Track
 from shipwake_cli.pipeline.params import physics_params
 from shipwake_cli.pipeline.ships import hull_dims

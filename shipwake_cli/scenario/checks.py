@@ -140,7 +140,7 @@ def check_motion(doc: YamlDocument, i: int, ship: dict[str, Any], motion: dict[s
             "gm < beam; a few per cent of the beam is usual",
         )
     if motion.get("roll_period") is None:
-        from shipwake_cli.physics.motion_rao import imo_roll_coefficient
+        from shipwake_cli.physics.motion import imo_roll_coefficient
 
         c = imo_roll_coefficient(ship["length"], ship["beam"], ship["draft"])
         if c <= 0:
@@ -155,7 +155,7 @@ def check_motion(doc: YamlDocument, i: int, ship: dict[str, Any], motion: dict[s
 
 def check_swell(doc: YamlDocument, ocean: dict[str, Any]) -> None:
     """No swell steeper than a wave can be (H / lambda = 1/7, k a = pi / 7)."""
-    from shipwake_cli.physics.wave_modes import wavenumber_rad_m
+    from shipwake_cli.physics.ocean import wavenumber_rad_m
 
     for j, wave in enumerate(ocean.get("swell", [])):
         k = wavenumber_rad_m(2.0 * math.pi / wave["period"], ocean.get("depth"))
@@ -374,7 +374,7 @@ def check_linear_wake(doc: YamlDocument, scenario: Scenario) -> None:
     if scenario.wake.model != "linear" or not scenario.ships:
         return
     from shipwake_cli.physics import linear
-    from shipwake_cli.physics.linear_domain import LatticeTooLarge
+    from shipwake_cli.physics.linear import LatticeTooLarge
     from shipwake_cli.pipeline.ships import build_tracks
     from shipwake_cli.pipeline.wake_stage import linear_params, pressure_ships
 

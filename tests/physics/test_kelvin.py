@@ -14,8 +14,6 @@ import numpy as np
 import pytest
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics import kelvin_geometry as kg
-from shipwake_cli.physics import wake_metrics as wm
 from shipwake_cli.physics.constants import KELVIN_CUSP_THETA_DEG, KELVIN_HALF_ANGLE_DEG, G
 from shipwake_cli.physics.hull import HullDims
 from shipwake_cli.physics.kelvin import (
@@ -25,7 +23,9 @@ from shipwake_cli.physics.kelvin import (
     kelvin_wake_m,
     kelvin_wakes_m,
 )
+from shipwake_cli.physics.kelvin import geometry as kg
 from shipwake_cli.physics.track import Track
+from shipwake_cli.validation import wake_metrics as wm
 
 U = 10.0
 LAMBDA = 2 * math.pi * U**2 / G  # method.md: 64.0 m at 10 m/s
@@ -467,7 +467,7 @@ def test_bad_parameters_are_refused(kwargs):
 def test_ship_frame_pattern_moved_equals_the_wake_computed_at_each_time():
     # a straight track at constant speed: the pattern computed once in the ship's frame
     # and moved to the ship is the wake computed from the track at that time
-    from shipwake_cli.physics.kelvin_pattern import KelvinShip
+    from shipwake_cli.physics.kelvin import KelvinShip
 
     grid = Grid.from_domain((-150.0, 40.0), (500.0, 300.0), 2.0)
     track = Track.straight((20.0, 10.0), heading_deg=25.0, speed_mps=U)
@@ -485,7 +485,7 @@ def test_ship_frame_pattern_moved_equals_the_wake_computed_at_each_time():
 def test_culling_crest_lines_far_from_the_grid_changes_no_interval(monkeypatch, turn_model):
     # the pairs of crest lines left out by the geometric bound have no live cell in
     # the box: the intervals are those of every pair, on a turning track, small boxes
-    from shipwake_cli.physics import kelvin as kv
+    from shipwake_cli.physics.kelvin import wake as kv
 
     track = Track.from_waypoints(
         [-90, -60, -30, 0, 30], [[-444.6, -288.9], [-200, -446.4], [79.1, -364.6], [200, -100],

@@ -15,24 +15,26 @@ import scipy.fft
 import scipy.spatial
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics import wake_metrics as wm
 from shipwake_cli.physics.constants import KELVIN_HALF_ANGLE_DEG, G
 from shipwake_cli.physics.linear import (
+    Lattice,
     LinearParams,
     LinearWake,
     PressureShip,
+    deep_wave_height_m,
+    exact_step,
+    finite_depth_wedge_deg,
+    footprint_pa,
+    line_wake_m,
     linear_wake_frames,
     memory_time_s,
+    pressure_transform,
     resolve_damping_per_s,
+    steady_modes,
+    surface_modes,
 )
-from shipwake_cli.physics.linear_pressure import footprint_pa, pressure_transform
-from shipwake_cli.physics.linear_reference import (
-    deep_wave_height_m,
-    finite_depth_wedge_deg,
-    line_wake_m,
-)
-from shipwake_cli.physics.linear_spectral import Lattice, exact_step, steady_modes, surface_modes
 from shipwake_cli.physics.track import Track
+from shipwake_cli.validation import wake_metrics as wm
 
 RHO_WORKED = 1000.0  # method.md's worked numbers use 1000 kg/m^3
 

@@ -13,17 +13,18 @@ import pytest
 import scipy.fft
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics import linear_domain as dom
 from shipwake_cli.physics.constants import G
 from shipwake_cli.physics.linear import (
+    Lattice,
     LinearParams,
     LinearWake,
     PressureShip,
     linear_wake_frames,
     plan_linear_wake,
+    pressure_transform,
+    sample_field,
 )
-from shipwake_cli.physics.linear_pressure import pressure_transform
-from shipwake_cli.physics.linear_spectral import Lattice, sample_field
+from shipwake_cli.physics.linear import domain as dom
 from shipwake_cli.physics.track import Track
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from shipwake_cli.physics import modehash
+from shipwake_cli.physics.ocean import modehash as modehash
 
 
 def test_splitmix64_matches_the_reference_sequence():

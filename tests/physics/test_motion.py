@@ -16,29 +16,28 @@ from scipy.integrate import solve_ivp
 
 from shipwake_cli.physics.constants import G
 from shipwake_cli.physics.motion import (
-    ShipResponse,
-    attitude_matrix,
-    attitude_quaternion,
-    euler_from_matrix,
-    hermite,
-)
-from shipwake_cli.physics.motion_rao import (
     HEAVE,
     PITCH,
     ROLL,
     SWAY,
     ClosedFormRao,
     ShipHydro,
+    ShipResponse,
+    attitude_matrix,
+    attitude_quaternion,
+    euler_from_matrix,
+    hermite,
     imo_roll_period_s,
 )
-from shipwake_cli.physics.ocean import OceanParams, OceanTile
-from shipwake_cli.physics.track import Track
-from shipwake_cli.physics.wave_modes import (
+from shipwake_cli.physics.ocean import (
+    OceanParams,
+    OceanTile,
     SwellComponent,
     swell_modes,
     tile_modes,
     wavenumber_rad_m,
 )
+from shipwake_cli.physics.track import Track
 
 BOX = ShipHydro(150.0, 20.0, 6.0, block_coefficient=0.6, gm_m=1.0, roll_damping=0.05)
 
@@ -79,8 +78,7 @@ def test_swell_is_the_tiles_own_wave_when_it_fits_the_tile():
     """A swell on the tile's lattice gives the tile's fields for that one mode:
     height, choppy displacement and its direction, foam (the same sign conventions)."""
     from shipwake_cli.grid import Grid
-    from shipwake_cli.physics.ocean import mode_indices, ocean_on_grid
-    from shipwake_cli.physics.swell import sea_on_grid
+    from shipwake_cli.physics.ocean import mode_indices, ocean_on_grid, sea_on_grid
 
     size, n, mx, my = 256.0, 64, 3, -2
     k = 2 * math.pi / size * math.hypot(mx, my)

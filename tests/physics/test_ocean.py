@@ -6,15 +6,15 @@ import scipy.fft
 from scipy.integrate import quad
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics import spectra
 from shipwake_cli.physics.ocean import (
     OceanParams,
     OceanTile,
     foam_from_j_minus,
     mode_indices,
     ocean_on_grid,
+    surface_normals,
 )
-from shipwake_cli.physics.surface import surface_normals
+from shipwake_cli.physics.ocean import spectra as spectra
 
 G = 9.81
 BETA = 0.74

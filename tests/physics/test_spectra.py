@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from shipwake_cli.physics import spectra
+from shipwake_cli.physics.ocean import spectra as spectra
 
 G = 9.81
 

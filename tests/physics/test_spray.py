@@ -15,8 +15,8 @@ from scipy.integrate import solve_ivp
 
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics import spray as sp
-from shipwake_cli.physics import spray_emitters as em
-from shipwake_cli.physics.spray_foam import Landings
+from shipwake_cli.physics.spray import Landings
+from shipwake_cli.physics.spray import emitters as em
 from shipwake_cli.physics.track import Track
 
 G = 9.81  # the expectation's own g, not the module's constant
@@ -536,7 +536,7 @@ def test_landing_foam_conserves_splash_area_and_fades():
 
 
 def test_landing_foam_of_several_ships_is_the_union_of_their_coverages():
-    from shipwake_cli.physics.spray_foam import add_landing_foam, combine_foam, landing_foam
+    from shipwake_cli.physics.spray.foam import add_landing_foam, combine_foam, landing_foam
 
     grid = Grid.from_domain((0.0, 0.0), (100.0, 80.0), 0.5)
     rng = np.random.default_rng(4)

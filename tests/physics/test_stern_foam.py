@@ -7,7 +7,7 @@ import pytest
 
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics.hull import HullDims
-from shipwake_cli.physics.stern_foam import SternFoamParams, stern_foam
+from shipwake_cli.physics.kelvin import SternFoamParams, stern_foam
 from shipwake_cli.physics.track import Track
 
 HULL = HullDims(length_m=155.0, beam_m=18.0, draft_m=6.9)
@@ -107,7 +107,7 @@ def test_bad_parameters_are_refused(kwargs):
 
 
 def test_ship_frame_strip_moved_equals_the_strip_computed_at_each_time():
-    from shipwake_cli.physics.stern_foam import SternFoamShip
+    from shipwake_cli.physics.kelvin import SternFoamShip
 
     grid = Grid.from_domain((-300.0, 50.0), (800.0, 400.0), 2.0)
     track = Track.straight((40.0, 30.0), 30.0, 9.0)

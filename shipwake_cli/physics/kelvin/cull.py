@@ -1,6 +1,6 @@
 """Which pairs of neighbouring crest lines can reach a box (the Kelvin wake's culling).
 
-:func:`~shipwake_cli.physics.kelvin._intervals` evaluates the crest points of
+:func:`~shipwake_cli.physics.kelvin.wake._intervals` evaluates the crest points of
 every pair of neighbouring crest lines at every theta bin; most of the 512
 lines lie far from a small box (the cells around a ship's droplets) or from
 the grid. The bound here is conservative: a pair it leaves out has no live
@@ -10,14 +10,29 @@ compares them).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 
-from shipwake_cli.physics import kelvin_geometry as kg
+from shipwake_cli.physics.kelvin import geometry as kg
 
-if TYPE_CHECKING:
-    from shipwake_cli.physics.kelvin import _Frame as Frame
+
+class _Params(Protocol):
+    drift_mps: tuple[float, float]
+    turn_model: str
+
+
+class Frame(Protocol):
+    """What the bound reads of one evaluation (the wake module's frame has it)."""
+
+    lines: kg.CrestLines
+    params: _Params
+    cell_m: float
+    offset_m: float
+
+    @property
+    def cut_wavelength_m(self) -> float: ...
+
 
 _CULL_BLOCKS = 64
 """Blocks of the track table the line culling bounds the track by."""

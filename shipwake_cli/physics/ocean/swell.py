@@ -24,7 +24,8 @@ from __future__ import annotations
 import numpy as np
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics.ocean import (
+from shipwake_cli.physics.ocean.periodic import sample_periodic
+from shipwake_cli.physics.ocean.tile import (
     SURFACE_ROWS,
     OceanFields,
     OceanTile,
@@ -34,8 +35,7 @@ from shipwake_cli.physics.ocean import (
     ocean_height_on_grid,
     ocean_on_grid,
 )
-from shipwake_cli.physics.periodic import sample_periodic
-from shipwake_cli.physics.wave_modes import WaveModes
+from shipwake_cli.physics.ocean.wave_modes import WaveModes
 
 
 def _phasors(modes: WaveModes, x_m: np.ndarray, y_m: np.ndarray, t_s: float) -> np.ndarray:

@@ -46,7 +46,7 @@ def sample_periodic(
         # the node's value exactly; the fields are gathered instead
         return stack[:, rows[:, 1]][:, :, cols[:, 1]].astype(np.float32, copy=False)
     out = np.empty((stack.shape[0], len(rows), len(cols)), np.float32)
-    from shipwake_cli.physics.periodic_kernels import taps_2d  # numba starts on first use
+    from shipwake_cli.physics.ocean.periodic_kernels import taps_2d  # numba starts on first use
 
     for f in range(stack.shape[0]):
         taps_2d(np.ascontiguousarray(stack[f]), cols, wx, rows, wy, out[f])

@@ -1,10 +1,10 @@
 """Ship motions in the sea's own modes: a pure function of (ship, sea, time).
 
-For each degree of freedom m (:data:`~shipwake_cli.physics.motion_rao.DOFS`)::
+For each degree of freedom m (:data:`~shipwake_cli.physics.motion.rao.DOFS`)::
 
     xi_m(t) = sum_j Re[H_m(omega_j, beta_j, U) A_j exp(i (k_j . x_s(t) - omega_j t))]
 
-with the modes ``(k_j, omega_j, A_j)`` of :mod:`shipwake_cli.physics.wave_modes`
+with the modes ``(k_j, omega_j, A_j)`` of :mod:`shipwake_cli.physics.ocean.wave_modes`
 (the ocean tile's and the swell's), the ship's reference point ``x_s(t)``,
 heading ``psi(t)`` and speed ``U(t)`` from its track, ``beta_j`` the wave's
 direction minus the heading and ``H`` from a :class:`~shipwake_cli.physics.
@@ -34,9 +34,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from shipwake_cli.physics.motion_rao import EncounteredWaves, RaoModel
+from shipwake_cli.physics.motion.rao import EncounteredWaves, RaoModel
+from shipwake_cli.physics.ocean import WaveModes
 from shipwake_cli.physics.track import Track
-from shipwake_cli.physics.wave_modes import WaveModes
 
 HullMotion = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
 """motion(t_s (n,)) -> (values (n, 6), rates (n, 6)) of DOFS: what the spray emitters ride."""

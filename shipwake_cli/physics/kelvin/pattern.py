@@ -30,8 +30,8 @@ from typing import TypeVar
 import numpy as np
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics import kelvin as kv
 from shipwake_cli.physics.hull import HullDims
+from shipwake_cli.physics.kelvin import wake as kv
 from shipwake_cli.physics.splat import SplatAccumulator, add_field_at_points
 from shipwake_cli.physics.track import Track
 

@@ -1,4 +1,4 @@
-"""Compiled separable four-tap sampling for :mod:`shipwake_cli.physics.periodic`.
+"""Compiled separable four-tap sampling for :mod:`shipwake_cli.physics.ocean.periodic`.
 
 The same float32 operations in the same order as the numpy version
 (``((v0 w0 + v1 w1) + v2 w2) + v3 w3`` along x, then along y), so the same bits.

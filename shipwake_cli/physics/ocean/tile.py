@@ -57,7 +57,7 @@ Choppy displacement and foam
 
 Seeding
     The Gaussian pair of mode (mx, my) comes from
-    :func:`shipwake_cli.physics.modehash.mode_gaussians` keyed by
+    :func:`shipwake_cli.physics.ocean.modehash.mode_gaussians` keyed by
     (seed, mx, my): the same mode gets the same numbers whatever N, so a
     preview tile and a final tile of the same L show the same large waves.
 """
@@ -71,10 +71,10 @@ import numpy as np
 import scipy.fft
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics import spectra
-from shipwake_cli.physics.modehash import mode_gaussians
-from shipwake_cli.physics.periodic import sample_periodic
-from shipwake_cli.physics.surface import normals_from_tangents
+from shipwake_cli.physics.ocean import spectra as spectra
+from shipwake_cli.physics.ocean.modehash import mode_gaussians
+from shipwake_cli.physics.ocean.periodic import sample_periodic
+from shipwake_cli.physics.ocean.surface import normals_from_tangents
 
 SPECTRA = ("phillips", "pierson-moskowitz", "jonswap", "tma", "none")
 SPREADINGS = ("donelan-banner", "cos-2s", "mitsuyasu")

@@ -1,4 +1,4 @@
-"""Compiled kernels of the splat (:mod:`shipwake_cli.physics.splat`): deposit, collapse, evaluate.
+"""Compiled kernels of the splat (its ``pyramid`` module): deposit, collapse, evaluate.
 
 The pyramid's levels live in one flat buffer: level ``l`` is the
 ``(ny_l, nx_l)`` block starting at ``node_off[l]``, its tiles of
@@ -19,8 +19,8 @@ import math
 import numpy as np
 from numba import njit
 
-from shipwake_cli.physics.splat import MARGIN_NODES as MARGIN
-from shipwake_cli.physics.splat import TILE
+from shipwake_cli.physics.splat.layout import MARGIN_NODES as MARGIN
+from shipwake_cli.physics.splat.layout import TILE
 
 _F = np.float32
 _E0, _E1, _E2 = _F(0.125), _F(0.75), _F(0.125)

@@ -40,9 +40,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from shipwake_cli.physics import spectra
 from shipwake_cli.physics.constants import G
-from shipwake_cli.physics.ocean import OceanTile, mode_indices
+from shipwake_cli.physics.ocean import spectra as spectra
+from shipwake_cli.physics.ocean.tile import OceanTile, mode_indices
 
 
 @dataclass(frozen=True, eq=False)

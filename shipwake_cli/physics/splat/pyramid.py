@@ -33,21 +33,14 @@ import threading
 import numpy as np
 
 from shipwake_cli.grid import Grid
-
-MARGIN_NODES = 2
-"""Pyramid nodes beyond the grid on each side (the B-spline reaches 2 nodes)."""
-
-MAX_LEVELS = 12
-
-TILE = 32
-"""Nodes per side of the pyramid's tiles: only tiles near samples are computed."""
+from shipwake_cli.physics.splat.layout import MARGIN_NODES, MAX_LEVELS, TILE
 
 
 def _kernels():
     """The compiled kernels, imported on first use (numba's start costs about 0.5 s)."""
-    from shipwake_cli.physics import splat_kernels
+    from shipwake_cli.physics.splat import kernels
 
-    return splat_kernels
+    return kernels
 
 
 def _level_nodes(n_cells: int, level: int) -> int:
@@ -167,7 +160,7 @@ class SplatAccumulator:
 
     def add_columns(self, columns: np.ndarray, level: np.ndarray, rows: tuple, options) -> None:
         """Add samples generated along columns (the Kelvin wake's; see
-        :func:`shipwake_cli.physics.splat_kernels.deposit_columns`).
+        :func:`shipwake_cli.physics.splat.kernels.deposit_columns`).
 
         columns : (10, M) float64 per-column endpoints; level : (M,) int64
         rows : (nr, first, count), three (M,) int64; options : (paper, drift (2,))

@@ -51,36 +51,14 @@ import numpy as np
 from shipwake_cli.frame import SprayParticles
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics.constants import G
-from shipwake_cli.physics.spray_emission import (
+from shipwake_cli.physics.spray.emission import (
     Births,
     SprayParams,
     SprayShip,
-    decode_ids,
     emit,
-    emit_block,
-    make_ids,
 )
-from shipwake_cli.physics.spray_foam import Landings
-from shipwake_cli.physics.spray_foam import landing_foam as _landing_foam
-
-__all__ = [
-    "Births",
-    "FlightState",
-    "FrameClock",
-    "HeightSampler",
-    "Landings",
-    "SprayMemo",
-    "SprayParams",
-    "SprayShip",
-    "ballistic_state",
-    "decode_ids",
-    "emit",
-    "emit_block",
-    "fly",
-    "landing_foam",
-    "make_ids",
-    "spray_at_frame",
-]
+from shipwake_cli.physics.spray.foam import Landings
+from shipwake_cli.physics.spray.foam import landing_foam as _landing_foam
 
 
 class HeightSampler(Protocol):
@@ -345,5 +323,5 @@ def _landings(ship: SprayShip, params: SprayParams, flight: FlightState, t_f: fl
 
 
 def landing_foam(grid: Grid, landings: Landings, t_s: float, params: SprayParams) -> np.ndarray:
-    """Foam coverage (ny, nx) float32 in [0, 1) from landings (see spray_foam.landing_foam)."""
+    """Foam coverage (ny, nx) float32 in [0, 1) from landings (see foam.landing_foam)."""
     return _landing_foam(grid, landings, t_s, params.foam_splash_radius_m, params.foam_fade_s)

@@ -4,7 +4,7 @@
 time, a pure function of its arguments (the frame pipeline sums the ships and
 adds the ocean):
 
-1. Crest lines (:func:`~shipwake_cli.physics.kelvin_geometry.crest_lines`):
+1. Crest lines (:func:`~shipwake_cli.physics.kelvin.geometry.crest_lines`):
    track points every 4 transverse wavelengths of path behind the ship, each
    with the heading, speed and time the ship had there; line ``n`` is drawn
    from its own track point and heading, ``p0 + R(sigma0)(s + offset - x_P, y_P)``
@@ -38,10 +38,10 @@ from typing import Literal
 import numpy as np
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics import kelvin_geometry as kg
 from shipwake_cli.physics.constants import G
 from shipwake_cli.physics.hull import HullDims
-from shipwake_cli.physics.kelvin_cull import pairs_reaching as _pairs_reaching
+from shipwake_cli.physics.kelvin import geometry as kg
+from shipwake_cli.physics.kelvin.cull import pairs_reaching as _pairs_reaching
 from shipwake_cli.physics.splat import SplatAccumulator, sample_levels
 from shipwake_cli.physics.track import Track
 

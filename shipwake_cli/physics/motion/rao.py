@@ -17,7 +17,7 @@ mid-waterline reference point)
   ``Re[A exp(-i |omega_e| t)]`` there gives the response
   ``Re[H A exp(-i |omega_e| t)]``. A RAO is only asked about
   ``omega_e >= 0``: where the ship overtakes a wave (``omega_e < 0``) the
-  caller (:func:`shipwake_cli.physics.motion.overtaken_as_met`) asks about
+  caller (:func:`shipwake_cli.physics.motion.response.overtaken_as_met`) asks about
   the reversed wave at ``|omega_e|`` and conjugates the answer.
 
 The interface is :class:`RaoModel`: anything with ``transfer(waves) -> (6, n)

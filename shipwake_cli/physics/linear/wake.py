@@ -42,10 +42,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics import linear_domain as dom
 from shipwake_cli.physics.constants import RHO_SEA_WATER, G
-from shipwake_cli.physics.linear_pressure import SHAPES, footprint_volume_pa_m2, pressure_transform
-from shipwake_cli.physics.linear_spectral import (
+from shipwake_cli.physics.linear import domain as dom
+from shipwake_cli.physics.linear.pressure import SHAPES, footprint_volume_pa_m2, pressure_transform
+from shipwake_cli.physics.linear.spectral import (
     Lattice,
     exact_step,
     sample_field,

@@ -22,8 +22,8 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from shipwake_cli.physics import spray_emitters as em
 from shipwake_cli.physics.motion import HullMotion, rigid_motion
+from shipwake_cli.physics.spray import emitters as em
 from shipwake_cli.physics.track import Track
 
 INDEX_BITS, STEP_BITS, EMITTER_BITS, SHIP_BITS = 14, 36, 2, 11
@@ -47,7 +47,7 @@ class SprayShip:
     index : stable ship index (0 .. 2047), part of every id and random key
     length_m, beam_m, draft_m : waterline length, waterline beam, draught, metres
     motion : the hull's motion in the waves at any time (values and rates of
-        :data:`~shipwake_cli.physics.motion_rao.DOFS`), which the emitters ride;
+        :data:`~shipwake_cli.physics.motion.rao.DOFS`), which the emitters ride;
         None for a level hull
     """
 

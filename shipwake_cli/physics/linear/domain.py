@@ -44,7 +44,7 @@ import scipy.optimize
 
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics.constants import G
-from shipwake_cli.physics.linear_pressure import resolved_kappa
+from shipwake_cli.physics.linear.pressure import resolved_kappa
 from shipwake_cli.physics.track import Track
 
 _AGES = 129

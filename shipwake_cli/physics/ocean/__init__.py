@@ -1,0 +1,60 @@
+"""The ambient sea: Tessendorf's FFT ocean on a periodic tile, and the swell.
+
+Modules (private to this package; import from ``shipwake_cli.physics.ocean``):
+
+* ``tile``: the periodic tile (spectrum drawn once, evaluated at any time) and
+  the sea on a world grid (:func:`ocean_on_grid`).
+* ``spectra``: wave spectra, directional spreading, the dispersion relation.
+* ``modehash``: counter-based random numbers per wavenumber (the seeding).
+* ``periodic``, ``periodic_kernels``: periodic Catmull-Rom sampling of the tile.
+* ``surface``: normals of a displaced surface.
+* ``wave_modes``: the sea as a list of travelling waves (the tile's modes and the
+  swell), what the ship motions respond to.
+* ``swell``: regular swell evaluated exactly at every world point.
+"""
+
+from shipwake_cli.physics.ocean.periodic import sample_periodic_at
+from shipwake_cli.physics.ocean.surface import surface_normals
+from shipwake_cli.physics.ocean.swell import sea_height_on_grid, sea_on_grid, swell_height_at
+from shipwake_cli.physics.ocean.tile import (
+    OceanFields,
+    OceanParams,
+    OceanTile,
+    TileFields,
+    foam_from_j_minus,
+    grid_wavenumber_cut,
+    mode_indices,
+    ocean_height_on_grid,
+    ocean_on_grid,
+)
+from shipwake_cli.physics.ocean.wave_modes import (
+    SwellComponent,
+    WaveModes,
+    concat,
+    swell_modes,
+    tile_modes,
+    wavenumber_rad_m,
+)
+
+__all__ = [
+    "OceanFields",
+    "OceanParams",
+    "OceanTile",
+    "SwellComponent",
+    "TileFields",
+    "WaveModes",
+    "concat",
+    "foam_from_j_minus",
+    "grid_wavenumber_cut",
+    "mode_indices",
+    "ocean_height_on_grid",
+    "ocean_on_grid",
+    "sample_periodic_at",
+    "sea_height_on_grid",
+    "sea_on_grid",
+    "surface_normals",
+    "swell_height_at",
+    "swell_modes",
+    "tile_modes",
+    "wavenumber_rad_m",
+]
