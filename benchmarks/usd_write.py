@@ -22,7 +22,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from shipwake_cli import check_usd
 from shipwake_cli.io import usd_clips
-from shipwake_cli.io.writers import WRITERS, RunContext
+from shipwake_cli.io.context import RunContext
+from shipwake_cli.io.writers import WRITERS
 from tests.io import roundtrip
 
 

@@ -31,9 +31,9 @@ from typing import Any
 
 import numpy as np
 
+from shipwake_cli.digest import sha256_file
 from shipwake_cli.frame import SURFACE_CHANNELS
 from shipwake_cli.io import exr
-from shipwake_cli.io.atomic import sha256_file
 from shipwake_cli.io.manifest import MANIFEST_NAME, Manifest, WrittenFile
 from shipwake_cli.pipeline.frames import parse_frames_between
 

@@ -11,7 +11,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics.motion import attitude_matrix
 
 SURFACE_CHANNELS = ("height", "wake", "dx", "dy", "foam")
 """The per-pixel fields of a frame, in the order the EXR writer lists them."""
@@ -56,6 +55,26 @@ class HullMesh:
 
     vertices_m: np.ndarray
     faces: np.ndarray
+
+
+def attitude_matrix(yaw_rad: np.ndarray, pitch_rad: np.ndarray, roll_rad: np.ndarray) -> np.ndarray:
+    """``Rz(yaw) Ry(pitch) Rx(roll)``: (..., 3, 3) rotations (yaw here includes the heading).
+
+    The attitude convention of :meth:`ShipState.pose` (x forward, y to port, z up;
+    roll + starboard-down, pitch + bow-down), shared with the physics of ship motion.
+    """
+    cz, sz = np.cos(yaw_rad), np.sin(yaw_rad)
+    cy, sy = np.cos(pitch_rad), np.sin(pitch_rad)
+    cx, sx = np.cos(roll_rad), np.sin(roll_rad)
+    rows = [
+        [cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx],
+        [sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx],
+        [-sy, cy * sx, cy * cx],
+    ]
+    shape = np.broadcast(cz, cy, cx).shape
+    return np.stack(
+        [np.stack([np.broadcast_to(v, shape) for v in row], axis=-1) for row in rows], axis=-2
+    )
 
 
 @dataclass(frozen=True)

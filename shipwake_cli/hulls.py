@@ -34,8 +34,8 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
+from shipwake_cli import faults
 from shipwake_cli.frame import HullMesh
-from shipwake_cli.io import faults
 from shipwake_cli.physics.hull import HullDims
 
 AXES = {

@@ -16,9 +16,9 @@ from pxr import Usd, UsdGeom, Vt
 from shipwake_cli import check_usd
 from shipwake_cli.check import check_outdir
 from shipwake_cli.cli.app import main
-from shipwake_cli.io.atomic import sha256_file
+from shipwake_cli.digest import sha256_file
+from shipwake_cli.io.context import describe
 from shipwake_cli.io.manifest import read_manifest, replace_files
-from shipwake_cli.io.writers import describe
 from tests.io.roundtrip import BASE_SCENARIO
 
 OUTPUTS = """\

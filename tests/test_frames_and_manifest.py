@@ -7,8 +7,8 @@ import pytest
 from shipwake_cli import budget
 from shipwake_cli.errors import UsageError
 from shipwake_cli.io.atomic import atomic_output, is_temp_name
+from shipwake_cli.io.context import frame_path
 from shipwake_cli.io.manifest import Manifest, WrittenFile, merge
-from shipwake_cli.io.writers import frame_path
 from shipwake_cli.pipeline.frames import contiguous_chunks, parse_frame_range
 from shipwake_cli.scenario.model import TimeSpec
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import trimesh
 
-from shipwake_cli.io.writers import RunContext
+from shipwake_cli.io.context import RunContext
 from shipwake_cli.physics.kelvin import open_sea_height_m
 from shipwake_cli.pipeline.compute import FrameComputer
 from shipwake_cli.pipeline.run import plan_run

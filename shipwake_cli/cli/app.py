@@ -17,11 +17,10 @@ import sys
 from collections.abc import Sequence
 from types import FrameType
 
-from shipwake_cli import __version__
+from shipwake_cli import __version__, faults
 from shipwake_cli.cli import commands
 from shipwake_cli.cli.console import Console
 from shipwake_cli.errors import RunError, ScenarioError, Terminated, UsageError
-from shipwake_cli.io import faults
 from shipwake_cli.io.atomic import remove_live_temps
 
 EXIT_OK = 0

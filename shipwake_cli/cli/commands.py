@@ -10,9 +10,9 @@ from shipwake_cli import __version__
 from shipwake_cli.cli.console import Console
 from shipwake_cli.errors import CheckFailed, UsageError
 from shipwake_cli.pipeline.frames import RANGE_HELP, all_frames, parse_frame_range
+from shipwake_cli.pipeline.limits import load_checked
 from shipwake_cli.pipeline.run import RunReport, execute, plan_run
 from shipwake_cli.preview.camera import Framing
-from shipwake_cli.scenario.loader import load_scenario
 from shipwake_cli.scenario.model import Scenario, TimeSpec
 from shipwake_cli.scenario.schema import schema_text
 
@@ -162,7 +162,7 @@ def _summary(scenario: Scenario) -> dict[str, Any]:
 
 
 def cmd_validate(args: argparse.Namespace, console: Console) -> None:
-    scenario = load_scenario(args.scenario)
+    scenario = load_checked(args.scenario)
     summary = _summary(scenario)
     if args.json:
         console.json({"valid": True, **summary})
@@ -247,7 +247,7 @@ def cmd_run(args: argparse.Namespace, console: Console) -> None:
     def frames_of(time: TimeSpec) -> tuple[int, ...]:
         return parse_frame_range(args.frames, time) if args.frames is not None else all_frames(time)
 
-    scenario = load_scenario(args.scenario, run_frames=frames_of)
+    scenario = load_checked(args.scenario, run_frames=frames_of)
     frames = frames_of(scenario.time)
     mode = "overwrite" if args.overwrite else "resume" if args.resume else "new"
     cluster = None

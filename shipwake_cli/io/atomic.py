@@ -10,7 +10,6 @@ SIGKILL can leave one behind, and never under a final name.
 
 from __future__ import annotations
 
-import hashlib
 import os
 import secrets
 from collections.abc import Callable, Iterator
@@ -18,7 +17,7 @@ from contextlib import contextmanager
 from contextvars import ContextVar
 from pathlib import Path
 
-from shipwake_cli.io.faults import reported
+from shipwake_cli.faults import reported
 
 _LIVE_TEMPS: set[Path] = set()
 _TAG: ContextVar[str] = ContextVar("shipwake_temp_tag", default="")
@@ -134,12 +133,3 @@ def remove_live_temps() -> None:
     for tmp in list(_LIVE_TEMPS):
         tmp.unlink(missing_ok=True)
         _LIVE_TEMPS.discard(tmp)
-
-
-def sha256_file(path: Path) -> str:
-    """SHA-256 (hex) of a file's bytes."""
-    digest = hashlib.sha256()
-    with path.open("rb") as fh:
-        for block in iter(lambda: fh.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()

@@ -36,8 +36,8 @@ import numpy as np
 
 from shipwake_cli.frame import Frame, OceanTileFields
 from shipwake_cli.io import exr
+from shipwake_cli.io.context import RunContext, record
 from shipwake_cli.io.manifest import WrittenFile
-from shipwake_cli.io.writers import RunContext, record
 
 TILE_MAPS = ("disp", "normal", "foam")
 WORLD_MAPS = ("disp", "foam")

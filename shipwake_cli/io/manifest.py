@@ -17,8 +17,8 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+from shipwake_cli.faults import reported
 from shipwake_cli.io.atomic import write_bytes_atomic
-from shipwake_cli.io.faults import reported
 
 MANIFEST_NAME = "manifest.json"
 LOCK_NAME = ".shipwake.lock"

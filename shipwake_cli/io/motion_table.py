@@ -26,13 +26,12 @@ writes the same file.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 
 import numpy as np
 
 from shipwake_cli.frame import Frame, ShipState
+from shipwake_cli.io.context import RunContext, record
 from shipwake_cli.io.manifest import WrittenFile
-from shipwake_cli.io.writers import RunContext, record
 
 COLUMNS = ("frame", "t_s", "x_m", "y_m", "z_m", "roll_deg", "pitch_deg", "yaw_deg")
 SHIP_TOKEN = "{ship}"
@@ -87,7 +86,6 @@ class MotionTableWriter:
         self.ctx = ctx
         self.spec = ctx.scenario.outputs.motion
         self._seen: dict[int, tuple[ShipState, ...]] = {}
-        self._states: Callable[[float], tuple[ShipState, ...]] | None = None
 
     def paths(self) -> dict[str, str]:
         return {s.name: table_path(self.spec.path, s.name) for s in self.ctx.scenario.ships}
@@ -120,11 +118,9 @@ class MotionTableWriter:
         """The ships of a frame: as the run computed them, or computed here."""
         if frame in self._seen:
             return self._seen[frame]
-        if self._states is None:
-            from shipwake_cli.pipeline.motion_stage import scenario_ship_states
-
-            self._states = scenario_ship_states(self.ctx.scenario)
-        return self._states(self.ctx.scenario.time.time_s(frame))
+        if self.ctx.ship_states is None:
+            raise ValueError(f"the run gives the motion tables no ship states for frame {frame}")
+        return self.ctx.ship_states(self.ctx.scenario.time.time_s(frame))
 
     def finish(self) -> list[WrittenFile]:
         scenario = self.ctx.scenario

@@ -32,10 +32,10 @@ from shipwake_cli.errors import RunError
 from shipwake_cli.frame import Frame, HullMesh
 from shipwake_cli.io import usd_clips
 from shipwake_cli.io.atomic import write_atomic
+from shipwake_cli.io.context import RunContext, describe
 from shipwake_cli.io.manifest import WrittenFile
 from shipwake_cli.io.usd_stage import StageAuthor, StageSettings, stamp
-from shipwake_cli.io.writers import RunContext, describe
-from shipwake_cli.pipeline.ships import proxy_mesh
+from shipwake_cli.physics.hull import HullDims
 
 PARTS_DIR = ".shipwake-parts"
 """Hidden folder (in the output folder) of the per-frame layers of a distributed single stage."""
@@ -95,7 +95,10 @@ def ship_hulls(ctx: RunContext) -> dict[str, HullMesh]:
     for ship in ctx.scenario.ships:
         hull = ctx.hulls.get(ship.name)
         if hull is None:
-            hull = proxy_mesh(ship)
+            from shipwake_cli import hulls as meshes  # trimesh, only for a ship without a mesh
+
+            assert ship.length is not None and ship.beam is not None and ship.draft is not None
+            hull = meshes.proxy_hull(HullDims(ship.length, ship.beam, ship.draft)).mesh
         hulls[ship.name] = hull
     return hulls
 

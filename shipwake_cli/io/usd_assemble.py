@@ -15,9 +15,9 @@ from pathlib import Path, PurePosixPath
 
 from shipwake_cli.errors import RunError
 from shipwake_cli.io import usd_clips
+from shipwake_cli.io.context import describe
 from shipwake_cli.io.manifest import Manifest, WrittenFile, read_manifest, replace_files
 from shipwake_cli.io.usd_stage import StageSettings
-from shipwake_cli.io.writers import describe
 
 KIND = "usd"
 

@@ -2,63 +2,20 @@
 
 Every writer follows :class:`Writer`; the run loop knows no format. A writer
 is registered in :data:`WRITERS` under its ``outputs:`` key and built from the
-:class:`RunContext`; it is used only when its output is enabled.
+:class:`~shipwake_cli.io.context.RunContext`; it is used only when its output
+is enabled. Writers import what they share (the context, ``record``) from
+:mod:`shipwake_cli.io.context`, never from this registry, which imports them.
 """
 
 from __future__ import annotations
 
-import hashlib
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
-from pathlib import Path
+from collections.abc import Callable
 from typing import Protocol
 
-import fileseq
-
-from shipwake_cli import __version__
-from shipwake_cli.frame import Frame, HullMesh
+from shipwake_cli.frame import Frame
 from shipwake_cli.io import exr
-from shipwake_cli.io.atomic import sha256_file, write_bytes_atomic
+from shipwake_cli.io.context import RunContext, frame_path, record
 from shipwake_cli.io.manifest import WrittenFile
-from shipwake_cli.scenario.model import Scenario
-
-
-@dataclass(frozen=True)
-class RunContext:
-    """What a writer knows about the run.
-
-    frames : the frames this run computes, ascending
-    hulls : hull meshes by ship name (ship frame, see :class:`HullMesh`); a ship
-        without an entry gets a proxy hull of its length, beam and draught
-    task : this is one task of a run spread over processes
-        (:mod:`shipwake_cli.pipeline.distributed`): write each frame's files
-        only; the run's client writes the whole-run files from them
-    """
-
-    scenario: Scenario
-    outdir: Path
-    frames: tuple[int, ...]
-    version: str = __version__
-    hulls: Mapping[str, HullMesh] = field(default_factory=dict)
-    task: bool = False
-
-
-def frame_path(pattern: str, frame: int) -> str:
-    """``exr/ocean.####.exr`` at frame 7 -> ``exr/ocean.0007.exr`` (one digit per #)."""
-    seq = fileseq.FileSequence(pattern, pad_style=fileseq.PAD_STYLE_HASH1)
-    return seq.frame(frame)
-
-
-def describe(outdir: Path, rel: str, kind: str, frame: int | None) -> WrittenFile:
-    """Describe a file already in place (for frames --resume keeps)."""
-    path = outdir / rel
-    return WrittenFile(rel, kind, path.stat().st_size, sha256_file(path), frame)
-
-
-def record(outdir: Path, rel: str, data: bytes, kind: str, frame: int | None) -> WrittenFile:
-    """Write ``data`` to ``outdir/rel`` atomically and describe it."""
-    write_bytes_atomic(outdir / rel, data)
-    return WrittenFile(rel, kind, len(data), hashlib.sha256(data).hexdigest(), frame)
 
 
 class Writer(Protocol):

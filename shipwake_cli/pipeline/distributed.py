@@ -38,8 +38,9 @@ from typing import Any
 
 from shipwake_cli.errors import RunError, UsageError
 from shipwake_cli.io.atomic import remove_tagged_temps, temp_tag
+from shipwake_cli.io.context import RunContext
 from shipwake_cli.io.manifest import WrittenFile
-from shipwake_cli.io.writers import RunContext, Writer, enabled_writers
+from shipwake_cli.io.writers import Writer, enabled_writers
 from shipwake_cli.pipeline.compute import FrameComputer
 from shipwake_cli.pipeline.frame_loop import compute_and_write
 from shipwake_cli.pipeline.frames import split_chunks

@@ -137,11 +137,22 @@ def ship_states(
 
 
 def scenario_ship_states(scenario: Scenario) -> Callable[[float], tuple[ShipState, ...]]:
-    """``states(t_s)``: the ships of a scenario at any time, without computing any surface."""
-    from shipwake_cli.pipeline.ocean_stage import OceanStage
-    from shipwake_cli.pipeline.ships import build_tracks
+    """``states(t_s)``: the ships of a scenario at any time, without computing any surface.
 
-    tracks = build_tracks(scenario.ships)
-    ocean = OceanStage(scenario.ocean, scenario.seed)
-    motion = MotionStage(scenario, tracks, ocean.tile, ocean.swell)
-    return lambda t_s: ship_states(scenario, tracks, motion, t_s)
+    The sea's modes and the ships' responses are built on the first call (a run
+    whose motion tables hold only frames it computed never builds them).
+    """
+    built: list[tuple[dict, MotionStage]] = []
+
+    def states(t_s: float) -> tuple[ShipState, ...]:
+        if not built:
+            from shipwake_cli.pipeline.ocean_stage import OceanStage
+            from shipwake_cli.pipeline.ships import build_tracks
+
+            tracks = build_tracks(scenario.ships)
+            ocean = OceanStage(scenario.ocean, scenario.seed)
+            built.append((tracks, MotionStage(scenario, tracks, ocean.tile, ocean.swell)))
+        tracks, motion = built[0]
+        return ship_states(scenario, tracks, motion, t_s)
+
+    return states

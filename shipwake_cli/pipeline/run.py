@@ -13,6 +13,7 @@ from pathlib import Path
 from shipwake_cli import __version__
 from shipwake_cli.errors import UsageError
 from shipwake_cli.io.atomic import check_writable
+from shipwake_cli.io.context import RunContext, describe
 from shipwake_cli.io.manifest import (
     MANIFEST_NAME,
     Manifest,
@@ -20,16 +21,10 @@ from shipwake_cli.io.manifest import (
     read_manifest,
     write_manifest,
 )
-from shipwake_cli.io.writers import (
-    RunContext,
-    Writer,
-    describe,
-    enabled_writers,
-    reads_frames,
-    shared_files,
-)
+from shipwake_cli.io.writers import Writer, enabled_writers, reads_frames, shared_files
 from shipwake_cli.pipeline.compute import FrameComputer, simulated_parts
 from shipwake_cli.pipeline.frame_loop import compute_and_write
+from shipwake_cli.pipeline.motion_stage import scenario_ship_states
 from shipwake_cli.pipeline.ships import hull_meshes
 from shipwake_cli.pipeline.timing import StageTimer
 from shipwake_cli.scenario.model import Scenario
@@ -99,7 +94,13 @@ def plan_run(scenario: Scenario, outdir: Path, frames: tuple[int, ...], mode: st
     if outdir.exists() and not outdir.is_dir():
         raise UsageError(f"-o {outdir}: exists and is not a folder")
     check_writable(outdir)
-    ctx = RunContext(scenario, outdir, frames, hulls=hull_meshes(scenario))
+    ctx = RunContext(
+        scenario,
+        outdir,
+        frames,
+        hulls=hull_meshes(scenario),
+        ship_states=scenario_ship_states(scenario),
+    )
     writers = enabled_writers(ctx)
     if mode == "new":
         found = _existing_outputs(scenario, outdir, writers)

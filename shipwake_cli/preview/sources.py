@@ -32,6 +32,7 @@ from shipwake_cli.grid import Grid
 from shipwake_cli.io import exr
 from shipwake_cli.io.manifest import MANIFEST_NAME, read_manifest
 from shipwake_cli.pipeline.compute import FrameComputer
+from shipwake_cli.pipeline.limits import check_limits
 from shipwake_cli.pipeline.ships import hull_meshes
 from shipwake_cli.preview.render import MAX_PREVIEW_VERTICES
 from shipwake_cli.scenario.loader import load_scenario
@@ -85,6 +86,7 @@ class ScenarioSource:
         self.cell_m = cell_m if cell_m is not None else preview_cell_m(scenario.domain)
         domain = dataclasses.replace(scenario.domain, cell=self.cell_m)
         self.scenario: Scenario = dataclasses.replace(scenario, domain=domain)
+        check_limits(self.scenario, frames=0)  # at the preview's cell; it writes no frames
         self.computer = FrameComputer(self.scenario, lookback_waves=False)
         self.time = scenario.time
         grid = self.computer.grid

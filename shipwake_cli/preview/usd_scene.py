@@ -20,9 +20,9 @@ from typing import Any
 
 import numpy as np
 
+from shipwake_cli import faults
 from shipwake_cli.errors import RunError
 from shipwake_cli.frame import HullMesh, ShipMotion, ShipState, SprayParticles
-from shipwake_cli.io import faults
 from shipwake_cli.physics.motion import euler_from_matrix
 from shipwake_cli.preview.hulls import proxy_hull
 

@@ -10,11 +10,9 @@ import math
 from pathlib import Path, PurePosixPath
 from typing import Any
 
-from shipwake_cli import budget
+from shipwake_cli import faults
 from shipwake_cli.errors import ScenarioError
-from shipwake_cli.io import faults
-from shipwake_cli.scenario.messages import field_name, round_up_2_digits
-from shipwake_cli.scenario.model import Scenario
+from shipwake_cli.scenario.messages import field_name
 from shipwake_cli.scenario.yamldoc import YamlDocument
 from shipwake_cli.ship_types import SHIP_TYPES
 
@@ -275,42 +273,6 @@ def usd_prototype_problem(path: Path) -> str:
     return ""
 
 
-def check_memory(doc: YamlDocument, data: dict[str, Any], frames: int) -> None:
-    """Refuse a grid whose estimated peak memory exceeds what is available.
-
-    frames : how many frames the run writes (``validate``: all of them)
-    """
-    domain = data["domain"]
-    cell = domain["cell"]
-    nx = max(1, round(domain["size"][0] / cell))
-    ny = max(1, round(domain["size"][1] / cell))
-    usd = data["outputs"]["usd"]
-    usd_in_memory = usd["enabled"] and not usd.get("clips", False)
-    need = budget.estimate(
-        nx * ny,
-        data["ocean"]["tile_cells"],
-        frames,
-        usd_in_memory,
-        exr=data["outputs"]["exr"]["enabled"],
-    )
-    have = budget.available_bytes()
-    if need.total_bytes > have:
-        hint = "a larger domain.cell or a smaller domain.size"
-        if usd_in_memory and need.usd_bytes > need.frame_bytes:
-            hint += (
-                f" (a single USD stage holds all {frames} frames: outputs.usd.clips: true "
-                "keeps USD memory flat, or write fewer frames with --frames)"
-            )
-        _fail(
-            doc,
-            ("domain", "cell"),
-            f"a {nx} x {ny} grid needs about {budget.human_bytes(need.total_bytes)}"
-            f" over {frames} frame{'s' if frames != 1 else ''}, "
-            f"more than the {budget.human_bytes(have)} available",
-            hint,
-        )
-
-
 def check_outputs_named(doc: YamlDocument, data: dict[str, Any]) -> dict[str, Any]:
     """The outputs with every format the scenario's ``outputs:`` does not name turned off.
 
@@ -363,70 +325,3 @@ def check_spray(doc: YamlDocument, spray: dict[str, Any]) -> None:
             f"{spray['stern_elevation']} deg above the horizon sends droplets downward",
             "stern_cone_angle < stern_elevation",
         )
-
-
-def check_linear_wake(doc: YamlDocument, scenario: Scenario) -> None:
-    """The linear wake's FFT lattices fit ``wake.linear.max_fft_cells`` and the memory.
-
-    Sizes each ship's lattice as the run will (no lattice is allocated: about a
-    millisecond per ship) and refuses before any work what would fail later.
-    """
-    if scenario.wake.model != "linear" or not scenario.ships:
-        return
-    from shipwake_cli.physics import linear
-    from shipwake_cli.physics.linear import LatticeTooLarge
-    from shipwake_cli.pipeline.ships import build_tracks
-    from shipwake_cli.pipeline.wake_stage import linear_params, pressure_ships
-
-    grid = scenario.domain.grid()
-    params = linear_params(scenario.wake.linear, scenario.ocean.depth)
-    ships = pressure_ships(scenario, build_tracks(scenario.ships))
-    eps = linear.resolve_damping_per_s(ships, params)
-    plans = []
-    for spec, ship in zip(scenario.ships, ships, strict=True):
-        try:
-            plans.append(linear.plan_lattice(grid, ship, params, eps))
-        except LatticeTooLarge as exc:
-            fits = linear.damping_that_fits(grid, ship, params, eps)
-            _fail(
-                doc,
-                ("wake", "linear", "max_fft_cells"),
-                f"ship {spec.name!r} needs a {exc.cells}-cell FFT lattice along {exc.axis} "
-                f"({exc.extent_m:.0f} m of waves at {exc.cell_m:g} m cells), over the limit of "
-                f"{exc.max_cells}",
-                _lattice_hint(spec, exc, grid.cell_size_m, eps, fits),
-            )
-    need = linear.linear_wake_bytes(plans, grid)
-    frame = budget.estimate(grid.nx * grid.ny, scenario.ocean.tile_cells, 0, False).total_bytes
-    have = budget.available_bytes()
-    if need + frame > have:
-        shapes = ", ".join(f"{p.shape[1]} x {p.shape[0]}" for p in plans)
-        hint = "a larger wake.linear.damping or wake.linear.wrap_tolerance for a shorter wake"
-        if any(p.refine == 1 for p in plans):
-            hint += ", or a coarser domain.cell"
-        _fail(
-            doc,
-            ("wake", "linear", "damping"),
-            f"the linear wake's FFT lattices ({shapes} cells) need about "
-            f"{budget.human_bytes(need)} besides the grid's {budget.human_bytes(frame)}, "
-            f"more than the {budget.human_bytes(have)} available",
-            hint,
-        )
-
-
-def _lattice_hint(spec: Any, exc: Any, cell_m: float, eps: float, fits: float | None) -> str:
-    """Which keys shrink a lattice that is over ``max_fft_cells``, with the numbers that fit."""
-    damping = "a larger wake.linear.damping"
-    if fits is not None:
-        damping = f"wake.linear.damping {round_up_2_digits(fits):g} or more, up from {eps:.3g}"
-    hints = [
-        damping,
-        "a larger wake.linear.wrap_tolerance",
-        f"wake.linear.max_fft_cells {exc.cells} or more",
-    ]
-    if exc.cell_m <= cell_m * (1 + 1e-9):
-        coarser = "a coarser domain.cell"
-        if spec.pressure.shape == "paraboloid":
-            coarser += ": a paraboloid's lattice has the output cell, a gaussian's may be coarser"
-        hints.append(coarser)
-    return "; or ".join(hints)

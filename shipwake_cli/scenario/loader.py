@@ -8,15 +8,14 @@ from __future__ import annotations
 
 import hashlib
 import json
-from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
+from shipwake_cli.digest import sha256_file
 from shipwake_cli.errors import Location, ScenarioError
-from shipwake_cli.io.atomic import sha256_file
 from shipwake_cli.scenario import checks
 from shipwake_cli.scenario.messages import first_schema_error
-from shipwake_cli.scenario.model import Scenario, TimeSpec, from_plain
+from shipwake_cli.scenario.model import Scenario, from_plain
 from shipwake_cli.scenario.schema import apply_defaults
 from shipwake_cli.scenario.yamldoc import YamlDocument, load_yaml
 from shipwake_cli.ship_types import motion_preset, resolve_dimensions
@@ -118,11 +117,7 @@ def _resolve_outputs(
     return dict(outputs, usd=usd)
 
 
-RunFrames = Callable[[TimeSpec], Sequence[int]]
-"""The frames a run writes, from the scenario's clock (its ``--frames``)."""
-
-
-def _build(doc: YamlDocument, data: dict[str, Any], run_frames: RunFrames | None) -> Scenario:
+def _build(doc: YamlDocument, data: dict[str, Any]) -> Scenario:
     time = dict(data["time"])
     time["frames"] = checks.frame_count(doc, time)
     time.pop("duration", None)
@@ -132,15 +127,12 @@ def _build(doc: YamlDocument, data: dict[str, Any], run_frames: RunFrames | None
     checks.check_blender_tile(doc, data)
     checks.check_spray(doc, data["spray"])
     checks.check_swell(doc, data["ocean"])
-    written = time["frames"] if run_frames is None else len(run_frames(TimeSpec(**time)))
-    checks.check_memory(doc, data, written)
     model = data["wake"]["model"]
     ships = [_resolve_ship(doc, i, s, model) for i, s in enumerate(data["ships"])]
     hulls = {s["name"]: sha256_file(Path(s["hull"])) for s in ships if "hull" in s}
     outputs = _resolve_outputs(doc, data["outputs"], hulls)
     built = dict(data, time=time, ships=ships, outputs=outputs)
     scenario = from_plain(Scenario, built)
-    checks.check_linear_wake(doc, scenario)
     digest = scenario_hash(data, hulls)
     return Scenario(**{**scenario.__dict__, "source": doc.file, "scenario_hash": digest})
 
@@ -180,11 +172,13 @@ def load_document(path: Path) -> tuple[YamlDocument, dict[str, Any]]:
     return doc, data
 
 
-def load_scenario(path: str | Path, run_frames: RunFrames | None = None) -> Scenario:
+def load_scenario(path: str | Path) -> Scenario:
     """Read, check and build the scenario in ``path``.
 
-    run_frames : for ``shipwake run``, the frames it will write: the memory
-        estimate then counts only those; by default every frame of the scenario
+    What the scenario means is checked here; what a run of it needs of the
+    machine (memory, the linear wake's lattices) is checked by
+    :func:`shipwake_cli.pipeline.limits.load_checked`, which ``validate`` and
+    ``run`` use.
     """
     doc, data = load_document(Path(path))
-    return _build(doc, data, run_frames)
+    return _build(doc, data)

@@ -178,3 +178,15 @@ def load_yaml(path: Path) -> YamlDocument:
         doc.values[()] = (node.lc.line + 1, node.lc.col + 1)
     doc.data = _Converter(doc).convert(node, ())
     return doc
+
+
+def locate(path: Path, keys: Path_) -> Location:
+    """Where the value at ``keys`` is in the scenario file ``path`` (read again).
+
+    For errors raised after loading, by checks that work on the built scenario
+    (:mod:`shipwake_cli.pipeline.limits`): the file is read once more only then.
+    """
+    try:
+        return load_yaml(path).location(tuple(keys))
+    except ScenarioError:
+        return Location(path)

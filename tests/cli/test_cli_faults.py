@@ -16,8 +16,8 @@ from pathlib import Path
 
 import pytest
 
+from shipwake_cli import faults
 from shipwake_cli.cli.app import main
-from shipwake_cli.io import faults
 from tests.conftest import REPO, run_cli, small_scenario, write_scenario
 from tests.test_invalid_scenarios import INVALID
 

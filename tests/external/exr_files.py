@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from shipwake_cli.io.writers import WRITERS, RunContext
+from shipwake_cli.io.context import RunContext
+from shipwake_cli.io.writers import WRITERS
 from tests.io.roundtrip import make_scenario, synthetic_frame
 
 

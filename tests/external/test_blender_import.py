@@ -17,7 +17,8 @@ import pytest
 
 from shipwake_cli.frame import OceanTileFields
 from shipwake_cli.io.blender_exr import tile_maps
-from shipwake_cli.io.writers import WRITERS, RunContext
+from shipwake_cli.io.context import RunContext
+from shipwake_cli.io.writers import WRITERS
 from tests.external.conftest import run_bpy
 from tests.io.roundtrip import make_scenario, synthetic_frame
 

@@ -16,7 +16,8 @@ import numpy as np
 import pytest
 
 from shipwake_cli.frame import Frame, OceanTileFields, ShipState, SprayParticles, SurfaceFields
-from shipwake_cli.io.writers import WRITERS, RunContext
+from shipwake_cli.io.context import RunContext
+from shipwake_cli.io.writers import WRITERS
 from shipwake_cli.scenario.loader import load_scenario
 from shipwake_cli.scenario.model import Scenario
 
@@ -140,7 +141,7 @@ class WriterRoundTrip:
             self.compare(frame, self.read_back(ctx, number), ctx)
 
     def test_files_recorded_exist_with_their_hash(self, written) -> None:
-        from shipwake_cli.io.atomic import sha256_file
+        from shipwake_cli.digest import sha256_file
 
         ctx, _, files = written
         assert files

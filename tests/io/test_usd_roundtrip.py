@@ -10,8 +10,9 @@ from pxr import Usd, UsdGeom
 
 from shipwake_cli import check_usd
 from shipwake_cli.io import usd_clips
+from shipwake_cli.io.context import RunContext
 from shipwake_cli.io.usd_assemble import assemble
-from shipwake_cli.io.writers import WRITERS, RunContext
+from shipwake_cli.io.writers import WRITERS
 from tests.io.roundtrip import WriterRoundTrip, make_scenario, synthetic_frame
 
 # Independent expectation of the Y-up conversion (conventions.md): (x, y, z) -> (x, z, -y).

@@ -34,6 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from shipwake_cli.frame import attitude_matrix
 from shipwake_cli.physics.motion.rao import EncounteredWaves, RaoModel
 from shipwake_cli.physics.ocean import WaveModes
 from shipwake_cli.physics.track import Track
@@ -201,22 +202,6 @@ def hermite(
 
 
 # -- attitude ---------------------------------------------------------------------
-
-
-def attitude_matrix(yaw_rad: np.ndarray, pitch_rad: np.ndarray, roll_rad: np.ndarray) -> np.ndarray:
-    """``Rz(yaw) Ry(pitch) Rx(roll)``: (..., 3, 3) rotations (yaw here includes the heading)."""
-    cz, sz = np.cos(yaw_rad), np.sin(yaw_rad)
-    cy, sy = np.cos(pitch_rad), np.sin(pitch_rad)
-    cx, sx = np.cos(roll_rad), np.sin(roll_rad)
-    rows = [
-        [cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx],
-        [sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx],
-        [-sy, cy * sx, cy * cx],
-    ]
-    shape = np.broadcast(cz, cy, cx).shape
-    return np.stack(
-        [np.stack([np.broadcast_to(v, shape) for v in row], axis=-1) for row in rows], axis=-2
-    )
 
 
 def attitude_quaternion(
