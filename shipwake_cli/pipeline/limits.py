@@ -72,8 +72,8 @@ def check_memory(scenario: Scenario, frames: int, lattice_bytes: int = 0) -> Non
     hint = "a larger domain.cell or a smaller domain.size"
     if usd_in_memory and need.usd_bytes > need.frame_bytes:
         hint += (
-            f" (a single USD stage holds all {frames} frames: outputs.usd.clips: true "
-            "keeps USD memory flat, or write fewer frames with --frames)"
+            f"; a single USD stage holds all {frames} frames: outputs.usd.clips: true "
+            "keeps USD memory flat, or write fewer frames with --frames"
         )
     total = budget.human_bytes(need.total_bytes + lattice_bytes)
     _fail(
