@@ -63,11 +63,7 @@ _XY = ("xa", "xb", "ya", "yb")
 
 def is_stationary(track: Track) -> bool:
     """A straight track at constant speed for all time (two waypoints, under way before)."""
-    return (
-        len(track.times_s) == 2
-        and track.extend_back
-        and bool(np.linalg.norm(track.tangents_mps[0]) > 0.0)
-    )
+    return track.steady
 
 
 def _box_in_frame(bounds: tuple, origin: np.ndarray, heading: float) -> np.ndarray:

@@ -107,7 +107,17 @@ class ResponseCoefficients:
         heading_rad: float,
         speed_mps: float,
         dropped_variance: float = DROPPED_VARIANCE,
+        arrays: object | None = None,
     ) -> ResponseCoefficients:
+        """arrays : the modes' :class:`~shipwake_cli.physics.motion_kernels.ModeArrays`
+        (made here if None), for a model with a compiled ``coefficients``."""
+        compiled = getattr(rao, "coefficients", None)
+        if compiled is not None:
+            if arrays is None:
+                from shipwake_cli.physics.motion_kernels import ModeArrays
+
+                arrays = ModeArrays(modes)
+            return cls(*compiled(arrays, heading_rad, speed_mps, dropped_variance))
         waves = encountered(modes, heading_rad, speed_mps)
         h = rao.transfer(overtaken_as_met(waves))
         h = np.where(waves.omega_e_rad_s < 0.0, np.conj(h), h)
@@ -146,28 +156,46 @@ def response(
     return values, quadrature.sum(axis=1)
 
 
-class ShipResponse:
-    """The motions of one ship in one sea: H A computed once per (heading, speed).
+class SeaCoefficients:
+    """H A of one sea, computed once per (model, heading, speed) for every ship in it.
 
-    A straight track at constant speed needs one set of coefficients; a turning
-    one a set per distinct (heading, speed), the most recent ``keep`` kept.
+    A straight track at constant speed needs one set of coefficients, and ships
+    of one type on the same heading and speed share it; a turning ship needs a
+    set per distinct (heading, speed), the most recent ``keep`` kept.
     """
 
-    def __init__(self, rao: RaoModel, modes: WaveModes, keep: int = 8) -> None:
-        self.rao = rao
+    def __init__(self, modes: WaveModes, keep: int = 16) -> None:
         self.modes = modes
         self.keep = keep
-        self._cache: dict[tuple[float, float], ResponseCoefficients] = {}
+        self._arrays: object | None = None
+        self._cache: dict[tuple, ResponseCoefficients] = {}
 
-    def coefficients(self, heading_rad: float, speed_mps: float) -> ResponseCoefficients:
-        key = (float(heading_rad), float(speed_mps))
+    def get(self, rao: RaoModel, heading_rad: float, speed_mps: float) -> ResponseCoefficients:
+        key = (rao, float(heading_rad), float(speed_mps))
         found = self._cache.pop(key, None)
         if found is None:
-            found = ResponseCoefficients.of(self.rao, self.modes, *key)
+            if self._arrays is None and hasattr(rao, "coefficients"):
+                from shipwake_cli.physics.motion_kernels import ModeArrays
+
+                self._arrays = ModeArrays(self.modes)
+            found = ResponseCoefficients.of(rao, self.modes, key[1], key[2], arrays=self._arrays)
         self._cache[key] = found
         while len(self._cache) > self.keep:
             self._cache.pop(next(iter(self._cache)))
         return found
+
+
+class ShipResponse:
+    """The motions of one ship in one sea (coefficients from a :class:`SeaCoefficients`,
+    its own unless one is shared)."""
+
+    def __init__(self, rao: RaoModel, modes: WaveModes, sea: SeaCoefficients | None = None) -> None:
+        self.rao = rao
+        self.modes = modes
+        self.sea = SeaCoefficients(modes) if sea is None else sea
+
+    def coefficients(self, heading_rad: float, speed_mps: float) -> ResponseCoefficients:
+        return self.sea.get(self.rao, heading_rad, speed_mps)
 
     def at(
         self, position_m: tuple[float, float], heading_rad: float, speed_mps: float, t_s: float

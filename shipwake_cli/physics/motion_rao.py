@@ -90,8 +90,6 @@ from typing import Protocol
 
 import numpy as np
 
-from shipwake_cli.physics.constants import G
-
 DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 """The degrees of freedom, in the order of every (6, ...) array."""
 SURGE, SWAY, HEAVE, ROLL, PITCH, YAW = range(6)
@@ -120,6 +118,11 @@ class RaoModel(Protocol):
     def transfer(self, waves: EncounteredWaves) -> np.ndarray:
         """(6, n) complex128 H of :data:`DOFS` per unit wave amplitude (``omega_e >= 0``)."""
         ...
+
+
+# A model may also have ``coefficients(arrays, heading_rad, speed_mps, dropped_variance)``
+# giving ResponseCoefficients' arrays in one pass over a sea's modes (ClosedFormRao
+# has it, compiled); ResponseCoefficients.of uses it where it exists, transfer elsewhere.
 
 
 def imo_roll_coefficient(length_m: float, beam_m: float, draft_m: float) -> float:
@@ -170,97 +173,39 @@ class ShipHydro:
         return imo_roll_period_s(self.length_m, self.beam_m, self.draft_m, self.gm_m)
 
 
-def sinc(x: np.ndarray) -> np.ndarray:
-    """``sin(x) / x`` (1 at 0)."""
-    return np.sinc(np.asarray(x, dtype=np.float64) / np.pi)
-
-
-def slope_fit(s: np.ndarray) -> np.ndarray:
-    """``P(s) = 3 (sin s - s cos s) / s^3``: the least-squares slope of ``exp(i 2 s x / L)``
-    over ``|x| <= L/2`` per ``i 2 s / L`` (1 at 0; a series below 1e-3)."""
-    return _box_factors(s)[1]
-
-
-def _box_factors(s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """``sinc(s)`` and ``P(s)`` of ``s >= 0`` from one sine and cosine (series below 1e-3)."""
-    s = np.abs(np.asarray(s, dtype=np.float64))
-    small = s < 1e-3
-    safe = np.where(small, 1.0, s)
-    sin, cos = np.sin(safe), np.cos(safe)
-    s2 = s * s
-    mean = np.where(small, 1.0 - s2 / 6.0, sin / safe)
-    slope = np.where(small, 1.0 - s2 / 10.0, 3.0 * (sin - safe * cos) / (safe * safe * safe))
-    return mean, slope
-
-
-def _draught_mean(k: np.ndarray, draft_m: float, depth_m: float | None) -> np.ndarray:
-    """Horizontal particle displacement per unit height averaged over the draught, ``chi``.
-
-    ``(1 - sinh(k (d - T)) / sinh(k d)) / (k T)``; deep water ``(1 - exp(-k T)) / (k T)``;
-    ``coth(k d)`` (deep: 1) as ``k T -> 0``. A draught deeper than the water counts to the bottom.
-    """
-    t = draft_m if depth_m is None else min(draft_m, depth_m)
-    x = k * t
-    if depth_m is None:
-        rise, limit = -np.expm1(-x), np.ones_like(x)
-    else:
-        ratio = np.exp(-x) * np.expm1(-2.0 * k * (depth_m - t)) / np.expm1(-2.0 * k * depth_m)
-        rise, limit = 1.0 - ratio, 1.0 / np.tanh(k * depth_m)
-    small = x < 1e-8
-    return np.where(small, limit, rise / np.where(small, 1.0, x))
-
-
+@dataclass(frozen=True)
 class ClosedFormRao:
     """Jensen, Mansour and Olsen's heave and pitch, 1-DOF roll, water-following surge,
-    sway and yaw (see the module notes)."""
+    sway and yaw (see the module notes; compiled in :mod:`shipwake_cli.physics.motion_kernels`).
 
-    def __init__(self, ship: ShipHydro) -> None:
-        self.ship = ship
+    Equal ships give equal models (a frozen dataclass): ships of one type share their
+    coefficients.
+    """
+
+    ship: ShipHydro
 
     def transfer(self, waves: EncounteredWaves) -> np.ndarray:
-        s = self.ship
-        k = np.asarray(waves.k_rad_m, dtype=np.float64)
-        omega = np.asarray(waves.omega_rad_s, dtype=np.float64)
-        beta = np.asarray(waves.beta_rad, dtype=np.float64)
-        we = np.abs(np.asarray(waves.omega_e_rad_s, dtype=np.float64))
-        cb, sb = np.cos(beta), np.sin(beta)
-        qx, qy = k * cb, k * sb
-        along, along_slope = _box_factors(0.5 * np.abs(qx) * s.length_m)
-        across, across_slope = _box_factors(0.5 * np.abs(qy) * s.beam_m)
-        osc = _jmo_oscillator(omega, we, s)
-        kappa = np.exp(-np.abs(qx) * s.draft_m)
+        from shipwake_cli.physics import motion_kernels as mk
+
+        k = np.ascontiguousarray(waves.k_rad_m, dtype=np.float64)
         out = np.zeros((6, len(k)), np.complex128)
-        out[HEAVE] = kappa * along * osc
-        out[PITCH] = -1j * qx * kappa * along_slope * osc
-        out[ROLL] = _roll(qy, we, along, across_slope, s)
-        if s.horizontal:
-            chi = _draught_mean(k, s.draft_m, waves.depth_m) * across
-            out[SURGE] = 1j * cb * chi * along
-            out[SWAY] = 1j * sb * chi * along
-            out[YAW] = -qx * sb * chi * along_slope
+        depth = np.nan if waves.depth_m is None else float(waves.depth_m)
+        mk.transfer_into(
+            k,
+            np.ascontiguousarray(waves.omega_rad_s, dtype=np.float64),
+            np.ascontiguousarray(waves.beta_rad, dtype=np.float64),
+            np.abs(np.asarray(waves.omega_e_rad_s, dtype=np.float64)),
+            mk.hydro_vector(self.ship),
+            depth,
+            out,
+        )
         return out
 
+    def coefficients(
+        self, arrays: object, heading_rad: float, speed_mps: float, dropped_variance: float
+    ) -> tuple[np.ndarray, ...]:
+        """The kept modes' ``H A`` in one compiled pass (``ResponseCoefficients.of``)."""
+        from shipwake_cli.physics import motion_kernels as mk
 
-def _jmo_oscillator(omega: np.ndarray, we: np.ndarray, s: ShipHydro) -> np.ndarray:
-    """JMO's ``E / Q`` (complex), stable as ``omega_e -> 0`` (then ``1 - k T``)."""
-    kw = omega * omega / G  # the k of the dynamic terms: omega^2 / g
-    alpha = np.divide(we, omega, out=np.zeros_like(we), where=omega > 0)
-    breadth = s.block_coefficient * s.beam_m
-    x = 0.5 * kw * breadth * alpha * alpha  # k B alpha^2 / 2 = omega_e^2 B / (2 g)
-    decay = np.exp(-2.0 * kw * s.draft_m * alpha * alpha)
-    sx = sinc(x)
-    d = 2.0 * x * sx * sx * decay  # A^2 / (k B alpha^2)
-    d_over_alpha = kw * breadth * alpha * sx * sx * decay  # A^2 / (k B alpha^3)
-    excitation = (1.0 - kw * s.draft_m) - 1j * d_over_alpha
-    oscillator = (1.0 - 2.0 * kw * s.draft_m * alpha * alpha) - 1j * d
-    return excitation / oscillator
-
-
-def _roll(
-    qy: np.ndarray, we: np.ndarray, along: np.ndarray, across_slope: np.ndarray, s: ShipHydro
-) -> np.ndarray:
-    """1-DOF roll: wave-slope excitation over the waterplane, damped oscillator."""
-    omega_roll = 2.0 * np.pi / s.natural_roll_period_s
-    r = we / omega_roll
-    slope = 1j * qy * np.exp(-np.abs(qy) * s.draft_m) * across_slope * along
-    return slope / (1.0 - r * r - 2j * s.roll_damping * r)
+        hydro = mk.hydro_vector(self.ship)
+        return mk.response_coefficients(arrays, hydro, heading_rad, speed_mps, dropped_variance)

@@ -47,6 +47,20 @@ def _catmull_rom_tangents(times_s: np.ndarray, points_m: np.ndarray) -> np.ndarr
     return tangents
 
 
+def _linear_segments(track: Track) -> np.ndarray:
+    """Segments run at one velocity: equal end tangents, which are the chord (to 1e-12).
+
+    On them the Hermite curve is the straight line at that velocity, whose
+    derivative :meth:`Track.velocity_mps` gives exactly (the cubic's own sums
+    would differ from it in the last bits from time to time).
+    """
+    m0, m1 = track.tangents_mps[:-1], track.tangents_mps[1:]
+    chord = np.diff(track.points_m, axis=0) / np.diff(track.times_s)[:, None]
+    scale = np.maximum(np.linalg.norm(m0, axis=1), 1e-300)
+    same = np.all(m0 == m1, axis=1)
+    return same & (np.linalg.norm(chord - m0, axis=1) <= 1e-12 * scale)
+
+
 @dataclass(frozen=True, eq=False)
 class Track:
     """Kinematics of one ship.
@@ -65,6 +79,7 @@ class Track:
     rest_heading_rad: float = 0.0
     _table_t: np.ndarray = field(init=False, repr=False)
     _table_s: np.ndarray = field(init=False, repr=False)
+    _linear: np.ndarray = field(init=False, repr=False)
 
     @classmethod
     def from_waypoints(
@@ -109,6 +124,7 @@ class Track:
         return cls(times, points, tangents, extend_back, float(heading))
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "_linear", _linear_segments(self))
         t_tab, s_tab = self._path_length_table()
         object.__setattr__(self, "_table_t", t_tab)
         object.__setattr__(self, "_table_s", s_tab)
@@ -134,7 +150,10 @@ class Track:
         if derivative:
             h00, h10 = 6 * u**2 - 6 * u, 3 * u**2 - 4 * u + 1
             h01, h11 = -6 * u**2 + 6 * u, 3 * u**2 - 2 * u
-            return (h00 * p0 + h10 * m0 + h01 * p1 + h11 * m1) / dt[:, None]
+            out = (h00 * p0 + h10 * m0 + h01 * p1 + h11 * m1) / dt[:, None]
+            line = self._linear[idx]
+            out[line] = self.tangents_mps[idx[line]]  # one velocity: exactly, at every time
+            return out
         h00, h10 = 2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u
         h01, h11 = -2 * u**3 + 3 * u**2, u**3 - u**2
         return h00 * p0 + h10 * m0 + h01 * p1 + h11 * m1
@@ -180,6 +199,12 @@ class Track:
         heading = np.arctan2(v[..., 1], v[..., 0])
         at_rest = np.linalg.norm(v, axis=-1) == 0.0
         return np.where(at_rest, self.rest_heading_rad, heading)
+
+    @property
+    def steady(self) -> bool:
+        """The ship runs at one velocity at all times: two waypoints, under way before."""
+        moving = bool(np.linalg.norm(self.tangents_mps[0]) > 0.0)
+        return len(self.times_s) == 2 and self.extend_back and moving and bool(self._linear[0])
 
     # -- path length ----------------------------------------------------------
 

@@ -16,7 +16,7 @@ from collections.abc import Callable
 import numpy as np
 
 from shipwake_cli.frame import ShipMotion, ShipState
-from shipwake_cli.physics.motion import HullMotion, ShipResponse, hermite
+from shipwake_cli.physics.motion import HullMotion, SeaCoefficients, ShipResponse, hermite
 from shipwake_cli.physics.motion_rao import ClosedFormRao, RaoModel, ShipHydro
 from shipwake_cli.physics.ocean import OceanTile
 from shipwake_cli.physics.track import Track
@@ -57,8 +57,9 @@ class MotionStage:
         self.fps = float(scenario.time.fps)
         self.tracks = tracks
         self.modes = concat([tile_modes(tile), swell])
+        sea = SeaCoefficients(self.modes)
         self.responses = {
-            s.name: ShipResponse(rao_model(s), self.modes)
+            s.name: ShipResponse(rao_model(s), self.modes, sea)
             for s in scenario.ships
             if s.motion.enabled
         }

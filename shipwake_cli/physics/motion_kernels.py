@@ -1,0 +1,258 @@
+"""Compiled closed-form RAOs (:mod:`shipwake_cli.physics.motion_rao`) and the motion coefficients.
+
+:func:`closed_form` is the closed form of one mode, written once: both
+:meth:`~shipwake_cli.physics.motion_rao.ClosedFormRao.transfer` (any waves)
+and :func:`response_coefficients` (the ``C = H A`` of every mode of a sea for
+one heading and speed, :class:`~shipwake_cli.physics.motion.ResponseCoefficients`)
+call it. A mode's value is one fixed sequence of float64 operations on its own
+inputs, and every sum over modes runs over fixed blocks of modes in order, so
+the result is the same bits however many threads compute the blocks.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+from numba import njit
+
+from shipwake_cli.physics.constants import G
+
+_JIT = {"cache": True, "nogil": True, "error_model": "numpy"}
+
+BLOCK = 32768
+"""Modes per block of the coefficient passes (a block's sums are added in block order)."""
+
+
+def hydro_vector(ship) -> np.ndarray:
+    """A :class:`~shipwake_cli.physics.motion_rao.ShipHydro` as the kernels' float64 parameters:
+    length, beam, draught, block coefficient, roll frequency, roll damping, horizontal."""
+    return np.array(
+        [
+            ship.length_m,
+            ship.beam_m,
+            ship.draft_m,
+            ship.block_coefficient,
+            2.0 * math.pi / ship.natural_roll_period_s,
+            ship.roll_damping,
+            1.0 if ship.horizontal else 0.0,
+        ]
+    )
+
+
+@njit(**_JIT, inline="always")
+def _box(s):
+    """``sinc(s)`` and ``P(s) = 3 (sin s - s cos s) / s^3`` of ``|s|`` (series below 1e-3)."""
+    s = abs(s)
+    if s < 1e-3:
+        s2 = s * s
+        return 1.0 - s2 / 6.0, 1.0 - s2 / 10.0
+    sin, cos = math.sin(s), math.cos(s)
+    return sin / s, 3.0 * (sin - s * cos) / (s * s * s)
+
+
+@njit(**_JIT, inline="always")
+def _draught_mean(k, draft_m, depth_m):
+    """Horizontal particle displacement per unit height averaged over the draught (``chi``);
+    ``depth_m`` NaN is deep water."""
+    deep = math.isnan(depth_m)
+    t = draft_m if deep else min(draft_m, depth_m)
+    x = k * t
+    if x < 1e-8:
+        return 1.0 if deep else 1.0 / math.tanh(k * depth_m)
+    if deep:
+        rise = -math.expm1(-x)
+    else:
+        rise = 1.0 - math.exp(-x) * math.expm1(-2.0 * k * (depth_m - t)) / math.expm1(
+            -2.0 * k * depth_m
+        )
+    return rise / x
+
+
+@njit(**_JIT, inline="always")
+def _jmo_oscillator(omega, we, breadth_m, draft_m):
+    """Jensen, Mansour and Olsen's ``E / Q`` (real and imaginary parts), ``1 - k T`` as
+    ``omega_e -> 0``."""
+    kw = omega * omega / G  # the k of the dynamic terms: omega^2 / g
+    alpha = we / omega if omega > 0.0 else 0.0
+    x = 0.5 * kw * breadth_m * alpha * alpha  # k B alpha^2 / 2 = omega_e^2 B / (2 g)
+    decay = math.exp(-2.0 * kw * draft_m * alpha * alpha)
+    sx = math.sin(x) / x if x != 0.0 else 1.0
+    d = 2.0 * x * sx * sx * decay  # A^2 / (k B alpha^2)
+    d_over_alpha = kw * breadth_m * alpha * sx * sx * decay  # A^2 / (k B alpha^3)
+    er, ei = 1.0 - kw * draft_m, -d_over_alpha  # the excitation E
+    qr, qi = 1.0 - 2.0 * kw * draft_m * alpha * alpha, -d  # the oscillator Q
+    norm = qr * qr + qi * qi
+    return (er * qr + ei * qi) / norm, (ei * qr - er * qi) / norm  # E / Q
+
+
+@njit(**_JIT)
+def closed_form(k, omega, cb, sb, we, hydro, depth_m):
+    """The six transfer functions of one wave met at ``omega_e = we >= 0``.
+
+    k, omega : the wave's wavenumber and frequency; cb, sb : cos and sin of
+    beta (wave direction minus heading); hydro : :func:`hydro_vector`;
+    depth_m : NaN for deep water. Returns (surge, sway, heave, roll, pitch, yaw).
+    """
+    length, beam, draft, block = hydro[0], hydro[1], hydro[2], hydro[3]
+    omega_roll, zeta = hydro[4], hydro[5]
+    qx, qy = k * cb, k * sb
+    along, along_slope = _box(0.5 * abs(qx) * length)
+    across, across_slope = _box(0.5 * abs(qy) * beam)
+    osc_r, osc_i = _jmo_oscillator(omega, we, block * beam, draft)
+    kappa = math.exp(-abs(qx) * draft)
+    f = kappa * along
+    heave = complex(f * osc_r, f * osc_i)
+    f = qx * kappa * along_slope
+    pitch = complex(f * osc_i, -f * osc_r)  # -i qx kappa P(sigma) E / Q
+    r = we / omega_roll
+    slope = qy * math.exp(-abs(qy) * draft) * across_slope * along
+    dr, di = 1.0 - r * r, -2.0 * zeta * r
+    f = slope / (dr * dr + di * di)
+    roll = complex(di * f, dr * f)  # i slope / (1 - r^2 - 2 i zeta r)
+    surge = sway = yaw = 0j
+    if hydro[6] != 0.0:
+        chi = _draught_mean(k, draft, depth_m) * across
+        surge = complex(0.0, cb * chi * along)
+        sway = complex(0.0, sb * chi * along)
+        yaw = complex(-qx * sb * chi * along_slope, 0.0)
+    return surge, sway, heave, roll, pitch, yaw
+
+
+@njit(**_JIT)
+def transfer_into(k, omega, beta, we, hydro, depth_m, out):
+    """``out[:, j]`` = :func:`closed_form` of wave j: (6, n) complex128."""
+    for j in range(k.shape[0]):
+        h = closed_form(k[j], omega[j], math.cos(beta[j]), math.sin(beta[j]), we[j], hydro, depth_m)
+        for m in range(6):
+            out[m, j] = h[m]
+
+
+@njit(**_JIT, inline="always")
+def _coefficient(j, kx, ky, k, omega, amp, c, s, speed, hydro, depth_m):
+    """``C_mj = H_m A_j`` of mode j for the heading (cos c, sin s) and speed, and omega_e.
+
+    A wave the ship overtakes (``omega_e < 0``) is asked at ``|omega_e|`` for
+    the reversed wave (beta + pi) and its answer conjugated
+    (:func:`shipwake_cli.physics.motion.overtaken_as_met`).
+    """
+    kj = k[j]
+    cb = (kx[j] * c + ky[j] * s) / kj  # cos(direction - heading)
+    sb = (ky[j] * c - kx[j] * s) / kj
+    omega_e = omega[j] - speed * (kx[j] * c + ky[j] * s)
+    behind = omega_e < 0.0
+    if behind:
+        h = closed_form(kj, omega[j], -cb, -sb, -omega_e, hydro, depth_m)
+    else:
+        h = closed_form(kj, omega[j], cb, sb, omega_e, hydro, depth_m)
+    a = amp[j]
+    if behind:
+        return (
+            h[0].conjugate() * a,
+            h[1].conjugate() * a,
+            h[2].conjugate() * a,
+            h[3].conjugate() * a,
+            h[4].conjugate() * a,
+            h[5].conjugate() * a,
+        ), omega_e
+    return (h[0] * a, h[1] * a, h[2] * a, h[3] * a, h[4] * a, h[5] * a), omega_e
+
+
+@njit(**_JIT)
+def _coefficients(
+    lo, hi, kx, ky, k, omega, amp, c, s, speed, hydro, depth_m, coef, omega_e, totals
+):
+    """``coef[j] = C_:j`` and ``omega_e[j]`` over modes lo..hi, the sums of ``|C|^2`` into
+    ``totals`` (6,)."""
+    for m in range(6):
+        totals[m] = 0.0
+    for j in range(lo, hi):
+        cj, we = _coefficient(j, kx, ky, k, omega, amp, c, s, speed, hydro, depth_m)
+        omega_e[j] = we
+        for m in range(6):
+            coef[j, m] = cj[m]
+            totals[m] += cj[m].real * cj[m].real + cj[m].imag * cj[m].imag
+
+
+@njit(**_JIT)
+def _kept(coef, omega_e, floor):
+    """The modes where some motion's ``|C|^2`` exceeds its floor, in their order: their
+    indices, coefficients (6, m) real and imaginary parts and omega_e."""
+    n = coef.shape[0]
+    keep = np.empty(n, np.int64)
+    m = 0
+    for j in range(n):
+        for d in range(6):
+            c = coef[j, d]
+            if c.real * c.real + c.imag * c.imag > floor[d]:
+                keep[m] = j
+                m += 1
+                break
+    real, imag, we = np.empty((6, m)), np.empty((6, m)), np.empty(m)
+    for i in range(m):
+        j = keep[i]
+        we[i] = omega_e[j]
+        for d in range(6):
+            real[d, i] = coef[j, d].real
+            imag[d, i] = coef[j, d].imag
+    return keep[:m], real, imag, we
+
+
+class ModeArrays:
+    """A sea's modes as the kernels read them (computed once per sea)."""
+
+    def __init__(self, modes) -> None:
+        self.kx = np.ascontiguousarray(modes.kx_rad_m, dtype=np.float64)
+        self.ky = np.ascontiguousarray(modes.ky_rad_m, dtype=np.float64)
+        self.k = np.hypot(self.kx, self.ky)
+        self.omega = np.ascontiguousarray(modes.omega_rad_s, dtype=np.float64)
+        self.amplitude = np.ascontiguousarray(modes.amplitude_m, dtype=np.complex128)
+        self.depth_m = math.nan if modes.depth_m is None else float(modes.depth_m)
+
+    def __len__(self) -> int:
+        return int(self.k.shape[0])
+
+
+_POOL: ThreadPoolExecutor | None = None
+
+
+def _pool() -> ThreadPoolExecutor:
+    global _POOL
+    if _POOL is None:
+        cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+        _POOL = ThreadPoolExecutor(max(int(cores or 1), 1), thread_name_prefix="shipwake-motion")
+    return _POOL
+
+
+def response_coefficients(
+    arrays: ModeArrays,
+    hydro: np.ndarray,
+    heading_rad: float,
+    speed_mps: float,
+    dropped_variance: float,
+) -> tuple[np.ndarray, ...]:
+    """The kept modes' ``C = H A`` for one heading and speed (see ``ResponseCoefficients``).
+
+    Returns real, imag (6, m), kx, ky, omega, omega_e (m,) of the kept modes:
+    those where some motion's ``|C|^2`` exceeds ``dropped_variance`` times that
+    motion's total over the number of modes.
+    """
+    n = len(arrays)
+    c, s = math.cos(heading_rad), math.sin(heading_rad)
+    args = (arrays.kx, arrays.ky, arrays.k, arrays.omega, arrays.amplitude, c, s)
+    rest = (float(speed_mps), hydro, arrays.depth_m)
+    coef, omega_e = np.empty((n, 6), np.complex128), np.empty(n)
+    blocks = [(lo, min(n, lo + BLOCK)) for lo in range(0, n, BLOCK)]
+    totals = np.zeros((len(blocks), 6))
+
+    def run(b: int) -> None:
+        _coefficients(blocks[b][0], blocks[b][1], *args, *rest, coef, omega_e, totals[b])
+
+    list(_pool().map(run, range(len(blocks))))
+    total = np.zeros(6)
+    for b in range(len(blocks)):  # in block order: the same bits on any number of threads
+        total += totals[b]
+    keep, real, imag, kept_omega_e = _kept(coef, omega_e, dropped_variance * total / max(n, 1))
+    return real, imag, arrays.kx[keep], arrays.ky[keep], arrays.omega[keep], kept_omega_e
