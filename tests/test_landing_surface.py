@@ -77,27 +77,6 @@ def test_cells_alone_have_the_grid_bits(tmp_path, kelvin, swell):
         assert np.abs(waves).max() > 0.1
 
 
-def test_landing_waves_near_the_hull_are_the_grid_waves_within_the_splat_smoothing(tmp_path):
-    # within reach of a straight-track hull the landing waves come from the splat of a
-    # window in the ship's frame, evaluated at the cells: the same waves on another
-    # lattice, so the written waves to the splat's smoothing (a few per cent)
-    comp = FrameComputer(scenario(tmp_path))
-    track = comp.wake.ships[0][0]
-    for frame in (-30, 17):
-        t = comp.scenario.time.time_s(frame)
-        x, y = track.position_m(t)
-        near = np.abs(comp.grid.x_m() - x) < 60.0
-        rows = np.flatnonzero(np.abs(comp.grid.y_m() - y) < 25.0)
-        rows, cols = np.meshgrid(rows, np.flatnonzero(near), indexing="ij")
-        rows, cols = rows.ravel(), cols.ravel()
-        waves = comp.wake.waves_m(comp.grid, t)[rows, cols]
-        landing = comp.wake.landing_waves_m(comp.grid, t, rows, cols, comp._reach_m)
-        peak = float(np.abs(waves).max())
-        assert peak > 0.2
-        assert float(np.abs(landing - waves).max()) < 0.08 * peak
-        assert float(np.sqrt(np.mean((landing - waves) ** 2))) < 0.01 * peak
-
-
 def test_frame_alone_equals_the_sequential_frame(tmp_path):
     s = scenario(tmp_path)
     seq = FrameComputer(s)

@@ -26,7 +26,8 @@ import numpy as np
 
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics.hull import HullDims
-from shipwake_cli.physics.splat import SplatAccumulator
+from shipwake_cli.physics.ship_frame import EpochLattices, FrameLattice, lattice_over
+from shipwake_cli.physics.splat import SplatAccumulator, sample_levels
 from shipwake_cli.physics.track import Track
 
 _STEP_S = 0.5
@@ -136,8 +137,8 @@ def stern_foam(
 class SternFoamShip:
     """One ship's stern foam at any time; on a straight track at constant speed for all
     time (``stationary``) the strip stands still in the ship's frame, so its samples are
-    computed once there and moved to the ship (within float rounding of :func:`stern_foam`).
-    """
+    computed once there, splatted on a lattice of the grid's cell there and evaluated at
+    the grid's cells wherever the ship is (:mod:`shipwake_cli.physics.ship_frame`)."""
 
     def __init__(
         self, track: Track, hull: HullDims, params: SternFoamParams, grid: Grid, stationary: bool
@@ -148,16 +149,31 @@ class SternFoamShip:
             speed = float(np.linalg.norm(track.tangents_mps[0]))
             canonical = Track.straight((0.0, 0.0), 0.0, speed, extend_back=True)
             self._local = _strip_samples(canonical, hull, 0.0, params, grid.cell_size_m)
+            self._lattices = EpochLattices(track, grid, self._lattice)
+
+    def _lattice(self, region: tuple) -> FrameLattice | None:
+        """The strip's ship-frame samples splatted on a lattice over ``region`` (cropped to
+        the strip)."""
+        if self._local is None:
+            return None
+        x, y, _, spacing, _ = self._local
+        cell = self.grid.cell_size_m
+        reach = 3.0 * cell * float(np.exp2(sample_levels(spacing, cell).max())) + 2.0 * cell
+        box = (
+            max(region[0], float(x.min()) - reach),
+            min(region[1], float(x.max()) + reach),
+            max(region[2], float(y.min()) - reach),
+            min(region[3], float(y.max()) + reach),
+        )
+        if box[0] >= box[1] or box[2] >= box[3]:
+            return None
+        samples = self._local
+        return FrameLattice.build(lattice_over(box, cell), [lambda acc: acc.add(*samples)], True)
 
     def foam(self, t_s: float) -> np.ndarray:
         """(ny, nx) float32 in [0, 1] at ``t_s``."""
         if not self.stationary:
             return stern_foam(self.grid, self.track, self.hull, t_s, self.params)
-        if self._local is None:
-            return _splat_strip(self.grid, None)
-        x, y, *rest = self._local
-        origin = self.track.position_m(t_s)
-        heading = float(self.track.heading_rad(t_s))
-        c, s = np.cos(heading), np.sin(heading)
-        moved = (origin[0] + (c * x - s * y), origin[1] + (s * x + c * y), *rest)
-        return _splat_strip(self.grid, moved)
+        out = np.zeros(self.grid.shape, np.float32)
+        self._lattices.add_to(out, t_s)
+        return out

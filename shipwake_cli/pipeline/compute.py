@@ -89,13 +89,6 @@ class FrameComputer:
             if len(self.scenario.ships) > 1:  # each ship's droplets look at the same frames
                 cells = self.scenario.ocean.tile_cells
                 self.ocean.heights_kept = max(cache_size(wanted, (cells, cells)), 8)
-            # droplets fly at most lifetime x their launch speed relative to the hull
-            fastest = max(params.bow_speed_fraction[1], params.side_speed_fraction[1],
-                          params.stern_speed_fraction[1])  # fmt: skip
-            self._reach_m = [
-                params.lifetime_s * fastest * float(np.linalg.norm(t.tangents_mps).max()) + 2.0
-                for t, _ in self.wake.ships
-            ]
             return LandingSurface(self.grid, self.height_at_cells)
         keep = cache_size(wanted, self.grid.shape)
         return HeightFieldCache(self.grid, self.height_field, keep)
@@ -143,16 +136,14 @@ class FrameComputer:
 
     def height_at_cells(self, frame: int, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         """The height the spray lands on at cells (rows, cols) of ``frame``: the ocean's
-        grid values there (the same bits as ``height_field``) plus the ship waves, within
-        reach of a hull on a straight track from its ship-frame window
-        (:meth:`WakeStage.landing_waves_m`)."""
+        and the ship waves' grid values there (the same bits as ``height_field``)."""
         t = self.scenario.time.time_s(frame)
         with self.timer.stage("ocean"):
             ocean = self.ocean.height_at_cells(self.grid, t, rows, cols)
         if not self.lookback_waves:
             return ocean
         with self.timer.stage("wake"):
-            return ocean + self.wake.landing_waves_m(self.grid, t, rows, cols, self._reach_m)
+            return ocean + self.wake.waves_at_cells_m(self.grid, t, rows, cols)
 
     def _prefetch(self, frame: int) -> bool:
         """Whether to compute the look-back surfaces before ``frame``, oldest first.

@@ -75,7 +75,6 @@ class WakeStage:
         self.pressure = pressure_ships(scenario, tracks) if self.model == "linear" else []
         self._kelvin: dict[Grid, list[KelvinShip]] = {}
         self._foam: dict[Grid, list[SternFoamShip]] = {}
-        self._landing_set: set[Grid] = set()
         self._sim: LinearWake | None = None
         self._sim_t = -np.inf
         foam = scenario.wake.stern_foam
@@ -95,19 +94,8 @@ class WakeStage:
         """All ships' waves, (ny, nx) float32 metres."""
         out = np.zeros(grid.shape, np.float32)
         if self.model == "kelvin":
-            ships = self._kelvin_ships(grid)
-
-            def one(ship: KelvinShip) -> np.ndarray:
-                field = np.zeros(grid.shape, np.float32)
-                ship.add_to(field, t_s)
-                return field
-
-            # each ship's field on its own, then added in order (0 + a) + b: the
-            # same bits as one after the other into one field
-            for field in in_parallel(one, ships) if len(ships) > 1 else []:
-                out += field
-            if len(ships) == 1:
-                ships[0].add_to(out, t_s)
+            for ship in self._kelvin_ships(grid):  # in order: out = ((0 + a) + b) + ...
+                ship.add_to(out, t_s)
             return out
         if self.model == "linear":
             return self._linear_m(grid, t_s)
@@ -121,34 +109,6 @@ class WakeStage:
         if self.model == "kelvin":
             for ship in self._kelvin_ships(grid):
                 ship.add_at_cells(out, t_s, rows, cols)
-        elif self.model != "none":
-            raise ValueError(f"the {self.model} wake is not evaluated at cells alone")
-        return out
-
-    def landing_waves_m(
-        self, grid: Grid, t_s: float, rows: np.ndarray, cols: np.ndarray, reach_m: list[float]
-    ) -> np.ndarray:
-        """The waves the spray lands on at cells (rows, cols), (n,) float32 metres.
-
-        A ship on a straight track gives its waves within ``reach_m[j]`` of the hull of
-        any ship j moving with it (itself included: where droplets fly) from splats in
-        its own frame, computed once; elsewhere, and for other tracks, the grid's
-        values (see :meth:`KelvinShip.add_landing_at_cells`)."""
-        out = np.zeros(len(rows), np.float32)
-        if self.model == "kelvin":
-            ships = self._kelvin_ships(grid)
-            if grid not in self._landing_set:
-                for ship, reach in zip(ships, reach_m, strict=True):
-                    boxes = [ship.hull_box(reach)] if ship.stationary else []
-                    boxes += [
-                        ship.box_of(other, r)
-                        for other, r in zip(ships, reach_m, strict=True)
-                        if other is not ship and ship.moves_with(other)
-                    ]
-                    ship.set_landing_boxes(boxes)
-                self._landing_set.add(grid)
-            for ship in ships:
-                ship.add_landing_at_cells(out, t_s, rows, cols)
         elif self.model != "none":
             raise ValueError(f"the {self.model} wake is not evaluated at cells alone")
         return out

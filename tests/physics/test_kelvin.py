@@ -464,21 +464,52 @@ def test_bad_parameters_are_refused(kwargs):
         KelvinParams(**kwargs)
 
 
-def test_ship_frame_pattern_moved_equals_the_wake_computed_at_each_time():
-    # a straight track at constant speed: the pattern computed once in the ship's frame
-    # and moved to the ship is the wake computed from the track at that time
+@pytest.mark.parametrize("heading_deg", [0.0, 25.0, 90.0])
+def test_ship_frame_lattice_has_kelvins_angles_and_wavelength(heading_deg):
+    # a straight track at constant speed: the pattern splatted once on a lattice in the
+    # ship's frame, evaluated at the grid's cells wherever the ship is, at any heading
     from shipwake_cli.physics.kelvin_pattern import KelvinShip
 
-    grid = Grid.from_domain((-150.0, 40.0), (500.0, 300.0), 2.0)
-    track = Track.straight((20.0, 10.0), heading_deg=25.0, speed_mps=U)
+    h = math.radians(heading_deg)
+    c, s = math.cos(h), math.sin(h)
+    apex = (APEX[0] * c, APEX[0] * s)
+    grid = Grid.from_domain((-250.0 * c, -250.0 * s), (900.0, 900.0), 2.0)
+    track = Track.straight((0.0, 0.0), heading_deg=heading_deg, speed_mps=U)
     ship = KelvinShip(track, DESTROYER, KelvinParams(), grid)
     assert ship.stationary
+    field = np.zeros(grid.shape, np.float32)
+    ship.add_to(field, 0.0)
+    angles, env = wm.angular_envelope(grid, field, apex, h, ENVELOPE_RANGE)
+    assert wm.edge_angle_deg(angles, env, 0.1) == pytest.approx(19.5, abs=1.0)
+    assert wm.peak_angle_deg(angles, env) == pytest.approx(KELVIN_HALF_ANGLE_DEG, abs=1.5)
+    d = np.arange(2.5 * LAMBDA, 8.5 * LAMBDA, 0.25)
+    crossings = wm.zero_upcrossings(d, wm.axis_profile(grid, field, apex, h, d))
+    crossings = crossings[(crossings > ENVELOPE_RANGE[0]) & (crossings < ENVELOPE_RANGE[1])]
+    assert wm.crossing_wavelength_m(crossings) == pytest.approx(64.0, rel=0.03)
+
+
+@pytest.mark.parametrize(("cell", "heading_deg"), [(2.0, 25.0), (0.5, 45.0), (0.5, 90.0)])
+def test_ship_frame_lattice_is_the_wake_computed_at_each_time_to_the_splats_smoothing(
+    cell, heading_deg
+):
+    # the same samples splatted on the ship's lattice instead of the grid: the waves
+    # agree but for the splat's smoothing of the shortest waves drawn (4 to 8 cells,
+    # near the bow); measured rms 0.1 to 0.17 % of the peak, largest 5 to 10 %
+    from shipwake_cli.physics.kelvin_pattern import KelvinShip
+
+    grid = Grid.from_domain((-150.0, 40.0), (300.0, 200.0), cell)
+    track = Track.straight((20.0, 10.0), heading_deg=heading_deg, speed_mps=U)
+    ship = KelvinShip(track, DESTROYER, KelvinParams(), grid)
     for t in (0.0, 7.3, 20.0):
-        moved = np.zeros(grid.shape, np.float32)
-        ship.add_to(moved, t)
+        lattice = np.zeros(grid.shape, np.float32)
+        ship.add_to(lattice, t)
         direct = kelvin_wake_m(grid, track, DESTROYER, t, KelvinParams())
-        assert np.abs(direct).max() > 0.1
-        np.testing.assert_allclose(moved, direct, atol=1e-5 * np.abs(direct).max())
+        peak = float(np.abs(direct).max())
+        assert peak > 0.1
+        diff = lattice - direct
+        assert float(np.sqrt(np.mean(diff**2))) < 0.005 * peak
+        assert float(np.abs(diff).max()) < 0.15 * peak
+        assert float(np.sum(lattice**2) / np.sum(direct**2)) == pytest.approx(1.0, abs=0.01)
 
 
 @pytest.mark.parametrize("turn_model", ["emission", "crest-line"])

@@ -106,7 +106,10 @@ def test_bad_parameters_are_refused(kwargs):
         SternFoamParams(**kwargs)
 
 
-def test_ship_frame_strip_moved_equals_the_strip_computed_at_each_time():
+def test_ship_frame_strip_is_the_strip_computed_at_each_time_to_the_splats_smoothing():
+    # the strip's samples splatted once on a lattice in the ship's frame, evaluated at
+    # the grid's cells: the same foam but for the splat's smoothing where the strip is
+    # a few cells wide (at the stern); measured rms 0.001, largest 0.04 to 0.09
     from shipwake_cli.physics.stern_foam import SternFoamShip
 
     grid = Grid.from_domain((-300.0, 50.0), (800.0, 400.0), 2.0)
@@ -115,4 +118,9 @@ def test_ship_frame_strip_moved_equals_the_strip_computed_at_each_time():
     for t in (0.0, 3.7, 40.0):
         direct = stern_foam(grid, track, HULL, t, PARAMS)
         assert direct.max() > 0.5
-        np.testing.assert_allclose(ship.foam(t), direct, atol=1e-5)
+        foam = ship.foam(t)
+        assert foam.min() >= 0.0 and foam.max() <= 1.0
+        diff = foam - direct
+        assert float(np.sqrt(np.mean(diff**2))) < 0.003
+        assert float(np.abs(diff).max()) < 0.15
+        assert float(foam.sum() / direct.sum()) == pytest.approx(1.0, abs=0.01)
