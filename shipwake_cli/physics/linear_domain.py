@@ -40,7 +40,6 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.fft
-import scipy.optimize
 
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics.constants import G
@@ -78,6 +77,8 @@ def transverse_wavenumber(speed_mps: float, depth_m: float | None, g_mps2: float
     if froude2 >= 1.0:
         return 0.0
     # k h = x solves tanh(x)/x = F_h^2 (one root, between F_h^2 x = 1 and 0)
+    import scipy.optimize  # on first use: it takes a tenth of a second to import
+
     x = scipy.optimize.brentq(lambda x: np.tanh(x) - froude2 * x, 1e-9, 1.0 / froude2 + 1.0)
     return float(x / depth_m)
 

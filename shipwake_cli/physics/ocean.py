@@ -73,7 +73,7 @@ import scipy.fft
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics import spectra
 from shipwake_cli.physics.modehash import mode_gaussians
-from shipwake_cli.physics.periodic import sample_periodic
+from shipwake_cli.physics.periodic import TileNodes, sample_periodic, take_nodes, tile_nodes
 from shipwake_cli.physics.surface import normals_from_tangents
 
 SPECTRA = ("phillips", "pierson-moskowitz", "jonswap", "tma", "none")
@@ -386,6 +386,7 @@ class OceanTile:
         self.size_m = float(params.tile_size_m)
         self.cells = int(params.tile_cells)
         self.cell_m = self.size_m / self.cells
+        self._shift_factors: dict[tuple[float, float], np.ndarray] = {}
 
     @property
     def variance_m2(self) -> float:
@@ -439,10 +440,22 @@ class OceanTile:
             return _flat_fields(self.cells, self.cell_m)
         h_t = self.spectrum_at(t_s) if spectrum is None else spectrum
         if shift_m is not None:
-            h_t = h_t * self.shift_factor(shift_m)
+            h_t = self.shifted(h_t, shift_m)
         rows = tuple(range(len(self._multipliers)))
         out = self.transform(t_s, rows, max_wavenumber_rad_m, workers, h_t)
         return _assemble(out, self.cells, self.cell_m)
+
+    def shifted(self, spectrum: np.ndarray, shift_m: tuple[float, float]) -> np.ndarray:
+        """A half-plane ``spectrum`` whose samples are moved by ``shift_m`` (as in
+        :meth:`fields`); each shift's factor is computed once."""
+        if shift_m == (0.0, 0.0):
+            return spectrum
+        factor = self._shift_factors.get(shift_m)
+        if factor is None:
+            if len(self._shift_factors) > 3:
+                self._shift_factors.clear()
+            factor = self._shift_factors[shift_m] = self.shift_factor(shift_m)
+        return spectrum * factor
 
     def shift_factor(self, shift_m: tuple[float, float]) -> np.ndarray:
         """``exp(i k . s)`` on the half plane, 0 on the Nyquist row and column,
@@ -550,6 +563,38 @@ SURFACE_ROWS = (0, 3, 4, 5, 6, 7)
 """The :func:`_multipliers` rows the world grid needs: height, dx, dy, jxx, jyy, jxy."""
 
 
+def grid_nodes(tile: OceanTile, grid: Grid, antialias: bool = True) -> TileNodes | None:
+    """Where ``grid`` meets the tile's lattice (shifted), when its cell is the tile's and
+    no mode is cut for it: its fields are then the shifted tile's, gathered (exact)."""
+    if grid_wavenumber_cut(tile, grid, antialias) is not None:
+        return None
+    return tile_nodes(tile.cell_m, tile.cells, grid.x_m(), grid.y_m())
+
+
+def tile_rows_on_grid(
+    tile: OceanTile,
+    grid: Grid,
+    t_s: float,
+    rows: tuple[int, ...],
+    *,
+    antialias: bool = True,
+    spectrum: np.ndarray | None = None,
+    workers: int = -1,
+) -> np.ndarray:
+    """Rows of :func:`_multipliers` (0 the height) of the tile on the world grid at ``t_s``:
+    (len(rows), ny, nx) float32. On a grid of the tile's cell (:func:`grid_nodes`) the
+    spectrum is shifted onto the grid's points and the tile gathered; on any other, the
+    tile is sampled by periodic Catmull-Rom, anti-aliased."""
+    h_t = tile.spectrum_at(t_s) if spectrum is None else spectrum
+    nodes = grid_nodes(tile, grid, antialias)
+    if nodes is not None:
+        out = tile.transform(t_s, rows, None, workers, tile.shifted(h_t, nodes.shift_m))
+        return take_nodes(out, nodes)
+    k_cut = grid_wavenumber_cut(tile, grid, antialias)
+    out = tile.transform(t_s, rows, k_cut, workers, h_t)
+    return sample_periodic(out, tile.cell_m, grid.x_m(), grid.y_m())
+
+
 def ocean_on_grid(
     tile: OceanTile,
     grid: Grid,
@@ -562,26 +607,37 @@ def ocean_on_grid(
 ) -> OceanFields:
     """The ambient sea at time ``t_s`` (s) on a world grid, seamless across tiles.
 
-    The tile (pixel (0, 0) at world (0, 0), period L) is interpolated with a
-    periodic Catmull-Rom kernel, so any world cell size and origin work. With
-    ``antialias`` and a world cell coarser than the tile's, modes the grid
-    cannot carry (|k| >= pi / world cell) are left out first, instead of
-    aliasing into false long waves. Foam is computed from the interpolated J-.
+    On a grid of the tile's own cell the spectrum is shifted onto the grid's
+    points, exactly (see "Shifted samples"), and the tile's values gathered;
+    on any other the tile (pixel (0, 0) at world (0, 0), period L) is
+    interpolated with a periodic Catmull-Rom kernel, so any world cell size and
+    origin work. With ``antialias`` and a world cell coarser than the tile's,
+    modes the grid cannot carry (|k| >= pi / world cell) are left out first,
+    instead of aliasing into false long waves. Foam is computed from J- there.
 
-    fields : ``tile.fields(t_s, grid_wavenumber_cut(tile, grid, antialias))``
-        if the caller has it (the same result without transforming again)
+    fields : the tile's fields at ``t_s`` if the caller has them (the same result
+        without transforming again): on a grid of the tile's cell
+        ``tile.fields(t_s, shift_m=grid_nodes(tile, grid).shift_m)``, else
+        ``tile.fields(t_s, grid_wavenumber_cut(tile, grid, antialias))``
     spectrum : ``tile.spectrum_at(t_s)`` if the caller has it
     workers : FFT threads (see :meth:`OceanTile.fields`)
     """
     if tile.h0 is None:
         zero = np.zeros(grid.shape, dtype=np.float32)
         return OceanFields(zero, zero.copy(), zero.copy(), zero.copy())
+    nodes = grid_nodes(tile, grid, antialias)
     if fields is not None:
         stack = np.stack([fields.height_m, fields.dx_m, fields.dy_m, fields.j_minus()])
+    elif nodes is not None:
+        h_t = tile.spectrum_at(t_s) if spectrum is None else spectrum
+        stack = _surface_stack(tile, t_s, None, tile.shifted(h_t, nodes.shift_m), workers)
     else:
         k_cut = grid_wavenumber_cut(tile, grid, antialias)
         stack = _surface_stack(tile, t_s, k_cut, spectrum, workers)
-    height, dx, dy, j_minus = sample_periodic(stack, tile.cell_m, grid.x_m(), grid.y_m())
+    if nodes is not None:
+        height, dx, dy, j_minus = take_nodes(stack, nodes)
+    else:
+        height, dx, dy, j_minus = sample_periodic(stack, tile.cell_m, grid.x_m(), grid.y_m())
     p = tile.params
     return OceanFields(height, dx, dy, foam_from_j_minus(j_minus, p.foam_threshold, p.foam_fade))
 
@@ -606,6 +662,4 @@ def ocean_height_on_grid(
     """``ocean_on_grid(...).height_m`` alone, (ny, nx) float32: one inverse FFT, one field."""
     if tile.h0 is None:
         return np.zeros(grid.shape, dtype=np.float32)
-    k_cut = grid_wavenumber_cut(tile, grid, antialias)
-    height = tile.transform(t_s, (0,), k_cut, workers)
-    return sample_periodic(height, tile.cell_m, grid.x_m(), grid.y_m())[0]
+    return tile_rows_on_grid(tile, grid, t_s, (0,), antialias=antialias, workers=workers)[0]

@@ -6,6 +6,8 @@ its blocked evaluation can be read (and timed) on their own.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 
@@ -103,3 +105,62 @@ def sample_periodic_at(field: np.ndarray, cell_m: float, x_m: np.ndarray, y_m: n
         term = along_x * wy[:, t]
         out = term if out is None else out + term
     return out if out is not None else np.zeros(0, np.float32)
+
+
+@dataclass(frozen=True, eq=False)
+class TileNodes:
+    """A world grid of the tile's own cell: every cell centre is a node of the tile's
+    lattice shifted by ``shift_m`` (m, each in [0, cell)); ``rows[i]`` and ``cols[j]``
+    are the tile row and column of grid row i and column j ((ny,), (nx,) int64)."""
+
+    shift_m: tuple[float, float]
+    rows: np.ndarray
+    cols: np.ndarray
+
+
+def tile_nodes(
+    cell_m: float, n: int, x_m: np.ndarray, y_m: np.ndarray, tol: float = 1e-6
+) -> TileNodes | None:
+    """Where the separable world grid ``x_m`` x ``y_m`` meets an (N, N) tile of ``cell_m``;
+    None unless its steps are the tile's cell (to 1e-9) and its points a lattice of it
+    (to ``tol`` cells)."""
+    axes = []
+    for v in (np.asarray(x_m, np.float64), np.asarray(y_m, np.float64)):
+        if len(v) > 1 and not np.allclose(np.abs(np.diff(v)), cell_m, rtol=1e-9, atol=0.0):
+            return None
+        shift = float(v[0] - cell_m * np.floor(v[0] / cell_m))
+        u = (v - shift) / cell_m
+        k = np.round(u)
+        if np.abs(u - k).max() > tol:
+            return None
+        if shift > cell_m * (1.0 - tol) or shift < cell_m * tol:  # on the nodes themselves
+            shift = 0.0
+        axes.append((shift, k.astype(np.int64) % n))
+    return TileNodes((axes[0][0], axes[1][0]), axes[1][1], axes[0][1])
+
+
+def _runs(index: np.ndarray) -> list[tuple[int, int, slice]]:
+    """``index`` as runs of consecutive indices: (first position, last + 1, slice of the
+    source) each, ascending or descending."""
+    out, start = [], 0
+    while start < len(index):
+        step = int(index[start + 1] - index[start]) if start + 1 < len(index) else 1
+        step = step if step in (1, -1) else 1
+        end = start + 1
+        while end < len(index) and index[end] - index[end - 1] == step:
+            end += 1
+        a = int(index[start])
+        b = int(index[end - 1]) + step
+        out.append((start, end, slice(a, b if b >= 0 else None, step)))
+        start = end
+    return out
+
+
+def take_nodes(stack: np.ndarray, nodes: TileNodes) -> np.ndarray:
+    """``stack[:, rows][:, :, cols]`` of (F, N, N) tile fields: (F, ny, nx), block copies."""
+    out = np.empty((stack.shape[0], len(nodes.rows), len(nodes.cols)), stack.dtype)
+    col_runs = _runs(nodes.cols)
+    for i0, i1, rs in _runs(nodes.rows):
+        for j0, j1, cs in col_runs:
+            out[:, i0:i1, j0:j1] = stack[:, rs, cs]
+    return out

@@ -25,7 +25,6 @@ Phil. Trans. R. Soc. A 315 (1985) and Banner, J. Phys. Oceanogr. 20 (1990)
 from __future__ import annotations
 
 import numpy as np
-from scipy.special import gammaln, k1
 
 from shipwake_cli.physics.constants import G
 
@@ -212,6 +211,8 @@ def cos_2s_spreading(theta_rad: np.ndarray, s: np.ndarray | float) -> np.ndarray
     """
     theta = wrap_angle(theta_rad)
     s = np.asarray(s, dtype=np.float64)
+    from scipy.special import gammaln  # on first use: scipy.special takes 0.1 s to import
+
     log_norm = (2.0 * s - 1.0) * np.log(2.0) + 2.0 * gammaln(s + 1.0) - gammaln(2.0 * s + 1.0)
     return np.exp(log_norm) / np.pi * np.abs(np.cos(0.5 * theta)) ** (2.0 * s)
 
@@ -297,6 +298,8 @@ def phillips_m0_per_amplitude(
     """
     big_l = wind_speed_mps**2 / G
     z = 2.0 * small_wave_ratio
+    from scipy.special import k1
+
     radial = 0.5 * big_l**2 * (z * float(k1(z)) if z > 0 else 1.0)
     return (1.0 + upwind_factor) * 0.5 * np.pi * radial
 

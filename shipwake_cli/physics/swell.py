@@ -30,11 +30,10 @@ from shipwake_cli.physics.ocean import (
     OceanTile,
     _j_minus,
     foam_from_j_minus,
-    grid_wavenumber_cut,
     ocean_height_on_grid,
     ocean_on_grid,
+    tile_rows_on_grid,
 )
-from shipwake_cli.physics.periodic import sample_periodic
 from shipwake_cli.physics.wave_modes import WaveModes
 
 
@@ -107,8 +106,9 @@ def sea_on_grid(
     """The ambient sea with its swell on a world grid (the tile alone without swell).
 
     The tile is sampled as :func:`~shipwake_cli.physics.ocean.ocean_on_grid`
-    samples it (periodic Catmull-Rom, anti-aliased), its Jacobian entries
-    rather than its J-, so that the swell's can be added before J- is taken.
+    samples it (:func:`~shipwake_cli.physics.ocean.tile_rows_on_grid`), its
+    Jacobian entries rather than its J-, so that the swell's can be added
+    before J- is taken.
     """
     if len(swell) == 0:
         return ocean_on_grid(
@@ -118,10 +118,10 @@ def sea_on_grid(
     x, y = grid.x_m(), grid.y_m()
     total = swell_on_grid(swell, x, y, t_s, p.choppiness)
     if tile.h0 is not None:
-        k_cut = grid_wavenumber_cut(tile, grid, antialias)
         rows = SURFACE_ROWS if p.choppiness > 0 else (0,)
-        out = tile.transform(t_s, rows, k_cut, workers, spectrum)
-        sampled = sample_periodic(out, tile.cell_m, x, y)
+        sampled = tile_rows_on_grid(
+            tile, grid, t_s, rows, antialias=antialias, spectrum=spectrum, workers=workers
+        )
         for i in range(len(rows)):
             total[i] += sampled[i]
     j_minus = _j_minus(1.0 + total[3], 1.0 + total[4], total[5])

@@ -71,6 +71,7 @@ class FrameComputer:
         exr = scenario.outputs.exr
         self.blender_tile = exr.enabled and exr.layout == "blender"
         self.ocean = OceanStage(scenario.ocean, scenario.seed, fft_workers)
+        self.ocean.tile_maps = self.blender_tile
         self.motion = MotionStage(scenario, self.tracks, self.ocean.tile, self.ocean.swell)
         self.wake = WakeStage(scenario, self.tracks)
         self.spray: SprayStage | None = None

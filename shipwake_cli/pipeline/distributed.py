@@ -40,11 +40,12 @@ from shipwake_cli.errors import RunError, UsageError
 from shipwake_cli.io.atomic import remove_tagged_temps, temp_tag
 from shipwake_cli.io.manifest import WrittenFile
 from shipwake_cli.io.writers import RunContext, Writer, enabled_writers
+from shipwake_cli.pipeline.allocator import reuse_freed_memory
 from shipwake_cli.pipeline.compute import FrameComputer
 from shipwake_cli.pipeline.frame_loop import compute_and_write
 from shipwake_cli.pipeline.frames import split_chunks
 from shipwake_cli.pipeline.run import Progress, RunPlan, RunReport, finish_run, writes_frame
-from shipwake_cli.pipeline.ships import hull_meshes
+from shipwake_cli.pipeline.ships import writer_hulls
 from shipwake_cli.pipeline.timing import StageTimer
 from shipwake_cli.scenario.model import Scenario
 
@@ -126,10 +127,11 @@ def _fault_hook() -> None:
 
 def run_chunk(task: ChunkTask) -> ChunkResult:
     """Compute the chunk's frames and write their per-frame files (runs in a worker)."""
+    reuse_freed_memory()
     timer = StageTimer()
     with temp_tag(task.tag):
         computer = FrameComputer(task.scenario, timer, _fft_workers(task))
-        hulls = hull_meshes(task.scenario)
+        hulls = writer_hulls(task.scenario)
         ctx = RunContext(task.scenario, Path(task.outdir), task.frames, hulls=hulls, task=True)
         writers = enabled_writers(ctx)
 

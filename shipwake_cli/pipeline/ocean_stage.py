@@ -18,11 +18,13 @@ from shipwake_cli.physics.ocean import (
     OceanFields,
     OceanParams,
     OceanTile,
+    TileFields,
+    grid_nodes,
     grid_wavenumber_cut,
     ocean_height_on_grid,
     ocean_on_grid,
 )
-from shipwake_cli.physics.periodic import sample_periodic_at
+from shipwake_cli.physics.periodic import TileNodes, sample_periodic_at
 from shipwake_cli.physics.swell import sea_height_on_grid, sea_on_grid, swell_height_at
 from shipwake_cli.physics.wave_modes import SwellComponent, WaveModes, swell_modes
 from shipwake_cli.scenario.model import OceanSpec
@@ -93,6 +95,10 @@ class OceanStage:
         self._pending: dict[tuple, Future] = {}
         self._planned: list[tuple] = []
         self.heights_kept = 2 + _AHEAD
+        self._nodes: dict[Grid, TileNodes | None] = {}
+        self._centred: tuple[float, TileFields] | None = None
+        self.tile_maps = False
+        """Whether :meth:`tile_fields` is asked for every frame (the Blender layout)."""
 
     @property
     def is_flat(self) -> bool:
@@ -106,13 +112,38 @@ class OceanStage:
         return self._spectrum[1]
 
     def on_grid(self, grid: Grid, t_s: float) -> OceanFields:
-        """Height, displacement and foam of the ambient sea on the world grid at ``t_s``."""
+        """Height, displacement and foam of the ambient sea on the world grid at ``t_s``.
+
+        Where the grid's cells are the centres of the tile's (its cell, half a cell off
+        the tile's nodes) and the tile's own maps are wanted too (:attr:`tile_maps`), one
+        transform of the shifted tile serves both (:meth:`tile_fields`).
+        """
         spectrum = self._spectrum_at(t_s)
         if len(self.swell):
             return sea_on_grid(
                 self.tile, self.swell, grid, t_s, spectrum=spectrum, workers=self.fft_workers
             )
-        return ocean_on_grid(self.tile, grid, t_s, spectrum=spectrum, workers=self.fft_workers)
+        fields = None
+        nodes = self._grid_nodes(grid)
+        if self.tile_maps and nodes is not None and nodes.shift_m == self._centres():
+            fields = self._centred_fields(t_s)
+        return ocean_on_grid(
+            self.tile, grid, t_s, spectrum=spectrum, workers=self.fft_workers, fields=fields
+        )
+
+    def _centres(self) -> tuple[float, float]:
+        half_cell = 0.5 * self.params.cell_m
+        return (half_cell, half_cell)
+
+    def _centred_fields(self, t_s: float) -> TileFields:
+        """The tile sampled at its cell centres at ``t_s`` (the last time's kept)."""
+        if self._centred is None or self._centred[0] != t_s:
+            fields = self.tile.fields(
+                t_s, workers=self.fft_workers, spectrum=self._spectrum_at(t_s),
+                shift_m=self._centres(),
+            )  # fmt: skip
+            self._centred = (t_s, fields)
+        return self._centred[1]
 
     def height_on_grid(self, grid: Grid, t_s: float) -> np.ndarray:
         """The ambient sea's height alone on the world grid (what the spray looks back at)."""
@@ -120,28 +151,42 @@ class OceanStage:
             return sea_height_on_grid(self.tile, self.swell, grid, t_s, workers=self.fft_workers)
         return ocean_height_on_grid(self.tile, grid, t_s, workers=self.fft_workers)
 
+    def _grid_nodes(self, grid: Grid) -> TileNodes | None:
+        if grid not in self._nodes:
+            self._nodes[grid] = grid_nodes(self.tile, grid)
+        return self._nodes[grid]
+
+    def _height_key(self, grid: Grid, t_s: float) -> tuple:
+        """(time, wavenumber cut, shift) of the tile's height transform ``grid`` reads."""
+        nodes = self._grid_nodes(grid)
+        shift = None if nodes is None else nodes.shift_m
+        return (t_s, grid_wavenumber_cut(self.tile, grid), shift)
+
     def expect_heights(self, grid: Grid, times_s: list[float]) -> None:
         """The times :meth:`height_at_cells` will be asked for next, in order: their tile
         transforms are computed a few ahead on a background thread (the same bits)."""
-        self._planned = [(t, grid_wavenumber_cut(self.tile, grid)) for t in times_s]
+        self._planned = [self._height_key(grid, t) for t in times_s]
+
+    def _height_transform(self, key: tuple, workers: int, spectrum=None) -> np.ndarray:
+        t_s, k_cut, shift = key
+        if shift is not None:
+            h_t = self.tile.spectrum_at(t_s) if spectrum is None else spectrum
+            return self.tile.transform(t_s, (0,), None, workers, self.tile.shifted(h_t, shift))[0]
+        return self.tile.transform(t_s, (0,), k_cut, workers, spectrum)[0]
 
     def _height_tile(self, key: tuple) -> np.ndarray:
         if key in self._planned:
             i = self._planned.index(key)
             for ahead in self._planned[i : i + _AHEAD]:
                 if ahead not in self._heights and ahead not in self._pending:
-                    self._pending[ahead] = _prefetcher().submit(
-                        self.tile.transform, ahead[0], (0,), ahead[1], 1
-                    )
+                    self._pending[ahead] = _prefetcher().submit(self._height_transform, ahead, 1)
         if key not in self._heights:
             pending = self._pending.pop(key, None)
             if pending is not None:
-                self._heights[key] = pending.result()[0]
+                self._heights[key] = pending.result()
             else:
                 spectrum = self._spectrum_at(key[0])
-                self._heights[key] = self.tile.transform(
-                    key[0], (0,), key[1], self.fft_workers, spectrum
-                )[0]
+                self._heights[key] = self._height_transform(key, self.fft_workers, spectrum)
             while len(self._heights) > self.heights_kept:
                 self._heights.popitem(last=False)
         self._heights.move_to_end(key)
@@ -159,8 +204,13 @@ class OceanStage:
         if self.tile.h0 is None:
             height = np.zeros(len(rows), np.float32)
         else:
-            tile = self._height_tile((t_s, grid_wavenumber_cut(self.tile, grid)))
-            height = sample_periodic_at(tile, self.tile.cell_m, x, y)
+            key = self._height_key(grid, t_s)
+            tile = self._height_tile(key)
+            nodes = self._grid_nodes(grid)
+            if nodes is not None:  # the grid's cells are the shifted tile's nodes
+                height = tile[nodes.rows[rows], nodes.cols[cols]]
+            else:
+                height = sample_periodic_at(tile, self.tile.cell_m, x, y)
         if len(self.swell):
             return (height + swell_height_at(self.swell, x, y, t_s)).astype(np.float32)
         return height
@@ -174,13 +224,7 @@ class OceanStage:
         because Blender's cache reader centres each pixel in its cell.
         """
         p = self.params
-        half_cell = 0.5 * p.cell_m
-        f = self.tile.fields(
-            t_s,
-            workers=self.fft_workers,
-            spectrum=self._spectrum_at(t_s),
-            shift_m=(half_cell, half_cell),
-        )
+        f = self._centred_fields(t_s)
         return OceanTileFields(
             tile_size_m=p.tile_size_m,
             height_m=f.height_m,

@@ -28,9 +28,10 @@ from shipwake_cli.io.writers import (
     reads_frames,
     shared_files,
 )
+from shipwake_cli.pipeline.allocator import reuse_freed_memory
 from shipwake_cli.pipeline.compute import FrameComputer, simulated_parts
 from shipwake_cli.pipeline.frame_loop import compute_and_write
-from shipwake_cli.pipeline.ships import hull_meshes
+from shipwake_cli.pipeline.ships import writer_hulls
 from shipwake_cli.pipeline.timing import StageTimer
 from shipwake_cli.scenario.model import Scenario
 
@@ -99,7 +100,7 @@ def plan_run(scenario: Scenario, outdir: Path, frames: tuple[int, ...], mode: st
     if outdir.exists() and not outdir.is_dir():
         raise UsageError(f"-o {outdir}: exists and is not a folder")
     check_writable(outdir)
-    ctx = RunContext(scenario, outdir, frames, hulls=hull_meshes(scenario))
+    ctx = RunContext(scenario, outdir, frames, hulls=writer_hulls(scenario))
     writers = enabled_writers(ctx)
     if mode == "new":
         found = _existing_outputs(scenario, outdir, writers)
@@ -131,6 +132,7 @@ def writes_frame(plan: RunPlan, writer: Writer, number: int) -> bool:
 
 def execute(plan: RunPlan, progress: Progress | None = None) -> RunReport:
     """Compute and write the planned frames; then the writers' final files and the manifest."""
+    reuse_freed_memory()
     timer = StageTimer()
     computer = FrameComputer(plan.scenario, timer)
     total = len(plan.compute)

@@ -63,3 +63,11 @@ def hull_meshes(scenario: Scenario) -> dict[str, HullMesh]:
         ship.name: load_ship_hull(ship).mesh if ship.hull is not None else proxy_mesh(ship)
         for ship in scenario.ships
     }
+
+
+def writer_hulls(scenario: Scenario) -> dict[str, HullMesh]:
+    """The hulls for the writers: the ships' mesh files, and proxies only if a writer draws
+    them (USD), since building a proxy imports the mesh library (half a second)."""
+    if scenario.outputs.usd.enabled:
+        return hull_meshes(scenario)
+    return {ship.name: load_ship_hull(ship).mesh for ship in scenario.ships if ship.hull}

@@ -324,6 +324,21 @@ def test_aligned_world_grid_repeats_the_tile_exactly():
     np.testing.assert_array_equal(world.foam, foam[np.ix_(rows, cols)])
 
 
+def test_grid_of_the_tiles_cell_off_its_nodes_is_the_tiles_interpolant():
+    # the tile's own cell, 0.3 and 0.7 cells off its lattice: the spectrum is shifted
+    # onto the grid's points, so each value is the tile's trigonometric series there
+    tile = _seam_tile()
+    n, c = tile.cells, tile.cell_m
+    grid = Grid((-tile.size_m + 0.3 * c, 2 * tile.size_m - 0.7 * c), (c, -c), (2 * n, n + 5))
+    world = ocean_on_grid(tile, grid, 2.5)
+    fields = tile.fields(2.5)
+    x, y = grid.mesh_m()
+    for name in ("height_m", "dx_m", "dy_m"):
+        exact = _fourier_series(getattr(fields, name), tile.size_m, x.ravel(), y.ravel())
+        error = np.abs(getattr(world, name).ravel() - exact)
+        assert error.max() < 1e-5 * np.ptp(exact)
+
+
 @pytest.mark.parametrize("origin", [(-20.3, 20.1), (-3 * 64.0 - 20.3, 5 * 64.0 + 20.1)])
 def test_no_seam_where_tiles_meet_on_any_grid(origin):
     tile = _seam_tile()
