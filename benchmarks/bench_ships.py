@@ -48,7 +48,7 @@ ships: {ships}
 wake: {{model: kelvin}}
 spray: {{enabled: true}}
 outputs:
-  exr: {{half: true}}
+  exr: {{half: true, compression: {compression}}}
   usd: {{enabled: false}}
 """
 SHIP = """
@@ -57,10 +57,19 @@ SHIP = """
     track: {{start: [{x}, {y}], heading: 0.0, speed: 9.0}}"""
 
 
+OPTIONS = {"compression": "zip"}
+"""``--compression``: the scenarios' ``outputs.exr.compression``."""
+
+
 def scenario_text(size: float, cells: int, frames: int, ships: list[tuple[float, float]]) -> str:
     listed = "".join(SHIP.format(name=f"d{i}", x=x, y=y) for i, (x, y) in enumerate(ships))
     return SCENARIO.format(
-        frames=frames, size=size, cell=size / cells, cells=cells, ships=listed or "[]"
+        frames=frames,
+        size=size,
+        cell=size / cells,
+        cells=cells,
+        ships=listed or "[]",
+        compression=OPTIONS["compression"],
     )
 
 
@@ -170,10 +179,15 @@ def main() -> None:
     )
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--quick", action="store_true", help="256^2 cells, one repeat")
+    parser.add_argument("--compression", default="zip", help="outputs.exr.compression (zip)")
     args = parser.parse_args()
+    OPTIONS["compression"] = args.compression
     cells, repeats = (256, 1) if args.quick else (1024, args.repeats)
     folder = Path(tempfile.mkdtemp(prefix="bench-ships-"))
-    print(f"{os.cpu_count()} cores; load average {os.getloadavg()}; {cells}^2 cells")
+    print(
+        f"{os.cpu_count()} cores; load average {os.getloadavg()}; {cells}^2 cells; "
+        f"EXR compression {args.compression}"
+    )
     head = ["| case | with ships: median (runs), s | ships: []: median (runs), s | ratio |",
             "|---|---|---|---:|"]  # fmt: skip
     try:

@@ -58,7 +58,10 @@ outputs:
   exr: {exr}
   usd: {{enabled: false}}
 """
-EXR = {"blender": "{layout: blender}", "shipwake": "{layout: shipwake, half: true}"}
+EXR = {
+    "blender": "{{layout: blender, compression: {compression}}}",
+    "shipwake": "{{layout: shipwake, half: true, compression: {compression}}}",
+}
 ONE_SHIP = """
   - name: destroyer
     type: destroyer
@@ -87,7 +90,7 @@ def write_scenario(folder: Path, args: argparse.Namespace, ships: bool) -> Path:
         wind=args.wind,
         cells=cells,
         ships=ONE_SHIP if ships else "[]",
-        exr=EXR[args.layout],
+        exr=EXR[args.layout].format(compression=args.compression),
     )
     path = folder / ("ship.yaml" if ships else "ocean.yaml")
     path.write_text(text)
@@ -210,13 +213,19 @@ def main() -> None:
         help="shipwake's EXR layout: blender (the modifier's maps plus world maps, 5 files "
         "a frame) or shipwake (one half-float file a frame)",
     )
+    parser.add_argument(
+        "--compression",
+        default="zip",
+        help="shipwake's outputs.exr.compression (zip, as Blender writes; rle, ...)",
+    )
     args = parser.parse_args()
     folder = args.keep or Path(tempfile.mkdtemp(prefix="bench-blender-"))
     folder.mkdir(parents=True, exist_ok=True)
     cells = args.resolution**2
     print(f"machine: {machine()}")
     print(
-        f"tile {args.size:g} m, {cells}^2 cells, {args.frames} frames, "
+        f"tile {args.size:g} m, {cells}^2 cells, {args.frames} frames, layout {args.layout}, "
+        f"compression {args.compression}, "
         f"{args.repeats} repeats, interleaved"
     )
     try:
@@ -227,7 +236,7 @@ def main() -> None:
     print(
         f"Blender writes disp, normal, foam of the {cells}^2 tile per frame (3 EXR); "
         f"shipwake writes the same 3 tile maps plus world disp and foam of a {cells}^2 "
-        "domain with the ship's wake and spray (5 EXR), all RGBA half ZIP."
+        "domain with the ship's wake and spray (5 EXR), all RGBA half; Blender's ZIP."
     )
     print("\n".join(table(results, args.frames)))
     print(f"machine after: {machine()}")

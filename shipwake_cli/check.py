@@ -9,7 +9,8 @@ What is checked:
 * every per-frame file family (``exr/ocean.####.exr``, ``blender/world/disp_####.exr``,
   ``scene.clips/scene.####.usdc``) has a file for every complete frame;
 * each EXR decodes fully, has the expected channels (height, wake, dx, dy,
-  foam; or R, G, B, A in the blender layout), ZIP compression, the shipwake
+  foam; or R, G, B, A in the blender layout), one of the compressions of
+  ``outputs.exr.compression``, the shipwake
   header attributes of this scenario, version and frame, and no NaN or Inf;
 * each USD stage passes :mod:`shipwake_cli.check_usd` (UsdValidation and the
   animated-data checks it skips) and carries this scenario's hash; each
@@ -152,8 +153,9 @@ def check_exr(outdir: Path, f: WrittenFile, manifest: Manifest) -> list[Failure]
     for key, value in wanted.items():
         if head.get(key) != value:
             out.append(Failure(f.path, f"header {key} is {head.get(key)!r}, expected {value!r}"))
-    if "ZIP" not in str(head.get("compression", "")).upper():
-        out.append(Failure(f.path, f"compression {head.get('compression')}, expected ZIP"))
+    if head.get("compression") not in exr.COMPRESSIONS:
+        allowed = ", ".join(exr.COMPRESSIONS)
+        out.append(Failure(f.path, f"compression is not one shipwake writes ({allowed})"))
     for name, pixels in image.channels.items():
         bad = int(np.count_nonzero(~np.isfinite(pixels)))
         if bad:

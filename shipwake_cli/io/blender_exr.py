@@ -13,7 +13,8 @@ digits at least, as Blender names its bake files):
   ``world/grid.json`` says where their pixels are (docs/scripts/
   blender_world_displace.py builds that plane).
 
-Every file is RGBA half float, ZIP, scanline, A = 1. disp: R = dx, G = height,
+Every file is RGBA half float, scanline, A = 1, compressed as
+``outputs.exr.compression`` says (ZIP by default, as Blender bakes). disp: R = dx, G = height,
 B = dy (the Ocean modifier's Y-up order; it adds R to x, G to z and B to y
 of Blender's Z-up world). normal: R, G, B = n_x, n_z, n_y. foam: R = G = B.
 
@@ -36,6 +37,7 @@ import numpy as np
 
 from shipwake_cli.frame import Frame, OceanTileFields
 from shipwake_cli.io import exr
+from shipwake_cli.io.half import to_half
 from shipwake_cli.io.manifest import WrittenFile
 from shipwake_cli.io.writers import RunContext, record
 
@@ -45,7 +47,7 @@ CHANNELS = ("R", "G", "B", "A")
 
 
 def _half(plane: np.ndarray) -> np.ndarray:
-    return np.ascontiguousarray(plane, dtype=np.float16)
+    return to_half(plane)
 
 
 def _rgba(r: np.ndarray, g: np.ndarray, b: np.ndarray) -> dict[str, np.ndarray]:
@@ -161,7 +163,10 @@ class BlenderExrWriter:
         headers = self._headers(frame, tile)
         maps = {"ocean": tile_maps(tile), "world": world_maps(frame)}
         files = self.files_of(frame.frame)
-        images = [exr.ExrImage(headers[part], maps[part][name]) for part, name in files]
+        compression = self.spec.compression
+        images = [
+            exr.ExrImage(headers[part], maps[part][name], compression) for part, name in files
+        ]
         encoded = exr.to_bytes_many(images)
         return [
             record(self.ctx.outdir, rel, data, self.kind, frame.frame)

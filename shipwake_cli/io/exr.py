@@ -1,4 +1,4 @@
-"""EXR height maps: one scanline file per frame, ZIP-compressed, float32 or half.
+"""EXR height maps: one scanline file per frame, float32 or half, compressed as asked.
 
 Channels (all on the world grid, row 0 = north):
 
@@ -33,6 +33,7 @@ import numpy as np
 import OpenEXR
 
 from shipwake_cli.frame import SURFACE_CHANNELS, Frame
+from shipwake_cli.io.half import to_half
 
 HEADER_KEYS = (
     "shipwake:origin",
@@ -44,12 +45,33 @@ HEADER_KEYS = (
 )
 
 
+COMPRESSIONS = {
+    "zip": OpenEXR.ZIP_COMPRESSION,
+    "zips": OpenEXR.ZIPS_COMPRESSION,
+    "rle": OpenEXR.RLE_COMPRESSION,
+    "piz": OpenEXR.PIZ_COMPRESSION,
+    "none": OpenEXR.NO_COMPRESSION,
+}
+"""``outputs.exr.compression``: the codecs every OpenEXR since 2.0 reads (Blender 3.4 and
+Debian 12's tools among them; not ZSTD or HTJ2K, which older readers refuse)."""
+
+
+def compression_name(value: Any) -> str | None:
+    """The ``outputs.exr.compression`` name of a header's compression, or None if another."""
+    for name, code in COMPRESSIONS.items():
+        if value == code or str(value) == str(code):
+            return name
+    return None
+
+
 @dataclass(frozen=True, eq=False)
 class ExrImage:
-    """What goes into one EXR file: header attributes and named (ny, nx) channels."""
+    """What goes into one EXR file: header attributes, named (ny, nx) channels, and the
+    compression (a :data:`COMPRESSIONS` name)."""
 
     header: dict[str, Any]
     channels: dict[str, np.ndarray]
+    compression: str = "zip"
 
 
 def frame_header(frame: Frame, version: str, scenario_hash: str) -> dict[str, Any]:
@@ -64,14 +86,13 @@ def frame_header(frame: Frame, version: str, scenario_hash: str) -> dict[str, An
     }
 
 
-def encode_frame(frame: Frame, version: str, scenario_hash: str, half: bool) -> ExrImage:
+def encode_frame(
+    frame: Frame, version: str, scenario_hash: str, half: bool, compression: str = "zip"
+) -> ExrImage:
     """The EXR image of a frame's surface fields."""
-    dtype = np.float16 if half else np.float32
-    channels = {
-        name: np.ascontiguousarray(arr, dtype=dtype)
-        for name, arr in frame.surface.channels().items()
-    }
-    return ExrImage(frame_header(frame, version, scenario_hash), channels)
+    convert = to_half if half else (lambda a: np.ascontiguousarray(a, dtype=np.float32))
+    channels = {name: convert(arr) for name, arr in frame.surface.channels().items()}
+    return ExrImage(frame_header(frame, version, scenario_hash), channels, compression)
 
 
 _POOL_SET = False
@@ -103,15 +124,16 @@ def _encoder_threads() -> None:
 
 
 def to_bytes(image: ExrImage) -> bytes:
-    """The EXR file of ``image`` (scanline, ZIP) as bytes."""
+    """The EXR file of ``image`` (scanline, its compression) as bytes."""
     _encoder_threads()
     header = {
-        "compression": OpenEXR.ZIP_COMPRESSION,
+        **image.header,  # a read image's "compression" name is replaced by the image's own
+        "compression": COMPRESSIONS[image.compression],
         "type": OpenEXR.scanlineimage,
-        **image.header,
     }
     stream = io.BytesIO()
-    OpenEXR.File(header, image.channels).write(stream)
+    # a copy: OpenEXR.File replaces the arrays of the dict it is given with Channel objects
+    OpenEXR.File(header, dict(image.channels)).write(stream)
     return stream.getvalue()
 
 
@@ -136,7 +158,7 @@ def from_bytes(data: bytes, *, header_only: bool = False) -> ExrImage:
     with OpenEXR.File(io.BytesIO(data), separate_channels=True, header_only=header_only) as exr:
         raw = exr.header()
         header = {k: _plain(raw[k]) for k in raw if k.startswith("shipwake:")}
-        header["compression"] = str(raw.get("compression"))
+        header["compression"] = compression_name(raw.get("compression"))
         channels = (
             {}
             if header_only

@@ -150,7 +150,11 @@ class ExrWriter:
 
     def write_frame(self, frame: Frame) -> list[WrittenFile]:
         image = exr.encode_frame(
-            frame, self.ctx.version, self.ctx.scenario.scenario_hash, self.spec.half
+            frame,
+            self.ctx.version,
+            self.ctx.scenario.scenario_hash,
+            self.spec.half,
+            self.spec.compression,
         )
         rel = self.path_of(frame.frame)
         return [record(self.ctx.outdir, rel, exr.to_bytes(image), self.kind, frame.frame)]

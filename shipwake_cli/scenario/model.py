@@ -250,6 +250,7 @@ class ExrOutputSpec:
     enabled: bool = True
     path: str = "exr/ocean.####.exr"
     half: bool = False
+    compression: str = "zip"
     layout: str = "shipwake"
     blender_dir: str = "blender"
 

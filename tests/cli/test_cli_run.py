@@ -39,7 +39,7 @@ def test_exr_channels_and_header(small: Path, tmp_path: Path):
     assert h["shipwake:time"] == pytest.approx(0.3)
     assert h["shipwake:origin"] == pytest.approx((-30.0 - 63.0, 31.0))
     assert h["shipwake:cell"] == pytest.approx((2.0, -2.0))
-    assert "ZIP" in h["compression"]
+    assert h["compression"] == "zip"
     manifest = json.loads((out / "manifest.json").read_text())
     assert h["shipwake:scenario"] == manifest["scenario_hash"]
 

@@ -51,7 +51,7 @@ class TestBlenderLayout(WriterRoundTrip):
             np.testing.assert_allclose(disp[channel].astype(float), want, **HALF)
         assert all(img.channels["A"].min() == 1 for img in read.values())
         assert all(ch.dtype == np.float16 for img in read.values() for ch in img.channels.values())
-        assert all("ZIP" in img.header["compression"] for img in read.values())
+        assert all(img.header["compression"] == "zip" for img in read.values())
         world = read["world", "disp"].channels
         s = original.surface
         for channel, want in (("R", s.dx), ("G", s.height), ("B", s.dy)):
