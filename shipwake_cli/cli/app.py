@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import signal
 import sys
 from collections.abc import Sequence
@@ -67,6 +68,15 @@ OPTIONAL_PACKAGES = {
 """The optional packages, by the extra of shipwake that installs them."""
 
 
+def missing_module_name(exc: ModuleNotFoundError) -> str:
+    """The module a ModuleNotFoundError names; libraries that re-raise one (trimesh does,
+    for the packages its mesh sections need) may leave only the message."""
+    if exc.name:
+        return exc.name
+    found = re.search(r"No module named '([^']+)'", str(exc))
+    return found.group(1) if found else str(exc)
+
+
 def missing_package(module: str) -> str:
     """One line for a package that is not installed: the extra to install, or a reinstall."""
     top = module.split(".")[0]
@@ -118,7 +128,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             console.error(exc.detail)
         return EXIT_FAILURE
     except ModuleNotFoundError as exc:
-        console.error(f"shipwake: error: {missing_package(exc.name or str(exc))}")
+        console.error(f"shipwake: error: {missing_package(missing_module_name(exc))}")
         return EXIT_USAGE if (exc.name or "").split(".")[0] in OPTIONAL_PACKAGES else EXIT_FAILURE
     except KeyboardInterrupt:
         remove_live_temps()

@@ -182,6 +182,9 @@ def test_a_missing_package_is_one_line_with_what_to_install(
     args = ["run", str(scenario), "-o", str(tmp_path / "out"), "-q"]
     if command == "workers":
         args += ["--workers", "1"]
+    if blocked == "networkx":  # trimesh needs it for a hull mesh's sections
+        args = ["run", str(REPO / "examples" / "hull_mesh.yaml"), "--frames", "1"]
+        args += ["-o", str(tmp_path / "out"), "-q"]
     if command == "preview":
         args = ["preview", str(scenario), "-o", str(tmp_path / "p.png"), "-q"]
     code = f"""
