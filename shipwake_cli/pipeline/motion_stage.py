@@ -20,6 +20,7 @@ from shipwake_cli.physics.motion import (
     ClosedFormRao,
     HullMotion,
     RaoModel,
+    SeaCoefficients,
     ShipHydro,
     ShipResponse,
     hermite,
@@ -62,8 +63,9 @@ class MotionStage:
         self.fps = float(scenario.time.fps)
         self.tracks = tracks
         self.modes = concat([tile_modes(tile), swell])
+        sea = SeaCoefficients(self.modes)
         self.responses = {
-            s.name: ShipResponse(rao_model(s), self.modes)
+            s.name: ShipResponse(rao_model(s), self.modes, sea)
             for s in scenario.ships
             if s.motion.enabled
         }

@@ -22,10 +22,11 @@ from shipwake_cli.io.manifest import (
     write_manifest,
 )
 from shipwake_cli.io.writers import Writer, enabled_writers, reads_frames, shared_files
+from shipwake_cli.pipeline.allocator import reuse_freed_memory
 from shipwake_cli.pipeline.compute import FrameComputer, simulated_parts
 from shipwake_cli.pipeline.frame_loop import compute_and_write
 from shipwake_cli.pipeline.motion_stage import scenario_ship_states
-from shipwake_cli.pipeline.ships import hull_meshes
+from shipwake_cli.pipeline.ships import writer_hulls
 from shipwake_cli.pipeline.timing import StageTimer
 from shipwake_cli.scenario.model import Scenario
 
@@ -98,7 +99,7 @@ def plan_run(scenario: Scenario, outdir: Path, frames: tuple[int, ...], mode: st
         scenario,
         outdir,
         frames,
-        hulls=hull_meshes(scenario),
+        hulls=writer_hulls(scenario),
         ship_states=scenario_ship_states(scenario),
     )
     writers = enabled_writers(ctx)
@@ -132,6 +133,7 @@ def writes_frame(plan: RunPlan, writer: Writer, number: int) -> bool:
 
 def execute(plan: RunPlan, progress: Progress | None = None) -> RunReport:
     """Compute and write the planned frames; then the writers' final files and the manifest."""
+    reuse_freed_memory()
     timer = StageTimer()
     computer = FrameComputer(plan.scenario, timer)
     total = len(plan.compute)

@@ -13,7 +13,7 @@ Modules (private to this package; import from ``shipwake_cli.physics.kelvin``):
 """
 
 from shipwake_cli.physics.kelvin.geometry import open_sea_height_m
-from shipwake_cli.physics.kelvin.pattern import KelvinShip, in_parallel, is_stationary
+from shipwake_cli.physics.kelvin.pattern import KelvinShip, is_stationary
 from shipwake_cli.physics.kelvin.stern_foam import SternFoamParams, SternFoamShip, stern_foam
 from shipwake_cli.physics.kelvin.wake import (
     KelvinParams,
@@ -28,7 +28,6 @@ __all__ = [
     "KelvinShip",
     "SternFoamParams",
     "SternFoamShip",
-    "in_parallel",
     "is_stationary",
     "kelvin_layers",
     "kelvin_samples",

@@ -6,6 +6,7 @@ Modules (private to this package; import from ``shipwake_cli.physics.motion``):
   closed form of Jensen, Mansour and Olsen with a 1-DOF roll).
 * ``response``: the sum over the sea's modes (:class:`ShipResponse`), the
   attitude and the rigid motion of hull points.
+* ``kernels``: the closed form and the motion coefficients, compiled (numba).
 """
 
 from shipwake_cli.physics.motion.rao import (
@@ -25,6 +26,7 @@ from shipwake_cli.physics.motion.rao import (
 from shipwake_cli.physics.motion.response import (
     HullMotion,
     ResponseCoefficients,
+    SeaCoefficients,
     ShipResponse,
     attitude_matrix,
     attitude_quaternion,
@@ -46,6 +48,7 @@ __all__ = [
     "HullMotion",
     "RaoModel",
     "ResponseCoefficients",
+    "SeaCoefficients",
     "ShipHydro",
     "ShipResponse",
     "attitude_matrix",

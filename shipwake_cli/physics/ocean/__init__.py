@@ -13,7 +13,7 @@ Modules (private to this package; import from ``shipwake_cli.physics.ocean``):
 * ``swell``: regular swell evaluated exactly at every world point.
 """
 
-from shipwake_cli.physics.ocean.periodic import sample_periodic_at
+from shipwake_cli.physics.ocean.periodic import TileNodes, sample_periodic_at
 from shipwake_cli.physics.ocean.surface import surface_normals
 from shipwake_cli.physics.ocean.swell import sea_height_on_grid, sea_on_grid, swell_height_at
 from shipwake_cli.physics.ocean.tile import (
@@ -22,6 +22,7 @@ from shipwake_cli.physics.ocean.tile import (
     OceanTile,
     TileFields,
     foam_from_j_minus,
+    grid_nodes,
     grid_wavenumber_cut,
     mode_indices,
     ocean_height_on_grid,
@@ -42,9 +43,11 @@ __all__ = [
     "OceanTile",
     "SwellComponent",
     "TileFields",
+    "TileNodes",
     "WaveModes",
     "concat",
     "foam_from_j_minus",
+    "grid_nodes",
     "grid_wavenumber_cut",
     "mode_indices",
     "ocean_height_on_grid",

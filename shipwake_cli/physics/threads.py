@@ -1,0 +1,34 @@
+"""Work spread over the process's cores: one shared thread pool for the compiled passes.
+
+The Kelvin pattern's sheets, the ship-frame lattices' row blocks and the stern
+foam run their compiled (``nogil``) kernels through :func:`in_parallel`. Each
+item's result does not depend on the thread it ran on, so the bits are the
+same on any number of cores.
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+from collections.abc import Callable, Sequence
+from concurrent.futures import ThreadPoolExecutor
+from typing import TypeVar
+
+T = TypeVar("T")
+R = TypeVar("R")
+
+_THREADS: ThreadPoolExecutor | None = None
+_THREAD_PREFIX = "shipwake-splat"
+
+
+def in_parallel(fn: Callable[[T], R], items: Sequence[T]) -> list[R]:
+    """``[fn(x) for x in items]`` on up to as many threads as this process has cores
+    (one after the other when called from one of those threads)."""
+    global _THREADS
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    nested = threading.current_thread().name.startswith(_THREAD_PREFIX)
+    if len(items) < 2 or (cores or 1) < 2 or nested:
+        return [fn(x) for x in items]
+    if _THREADS is None:
+        _THREADS = ThreadPoolExecutor(min(cores or 1, 4), thread_name_prefix=_THREAD_PREFIX)
+    return list(_THREADS.map(fn, items))
