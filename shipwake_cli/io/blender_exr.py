@@ -37,9 +37,9 @@ import numpy as np
 
 from shipwake_cli.frame import Frame, OceanTileFields
 from shipwake_cli.io import exr
+from shipwake_cli.io.context import RunContext, record
 from shipwake_cli.io.half import to_half
 from shipwake_cli.io.manifest import WrittenFile
-from shipwake_cli.io.writers import RunContext, record
 
 TILE_MAPS = ("disp", "normal", "foam")
 WORLD_MAPS = ("disp", "foam")

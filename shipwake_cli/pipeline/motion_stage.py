@@ -1,7 +1,7 @@
 """The motion stage: scenario ``ships[].motion`` -> each ship's six motions in the waves.
 
 Built once per run from the ocean tile's modes and the swell
-(:mod:`shipwake_cli.physics.wave_modes`), it gives any ship's motion at any
+(:mod:`shipwake_cli.physics.ocean.wave_modes`), it gives any ship's motion at any
 time as a pure function of the scenario (:mod:`shipwake_cli.physics.motion`).
 The spray's emitters ride the hull between frame times on cubic Hermite
 curves through the motion (values and rates) at the frame times around them,
@@ -16,11 +16,17 @@ from collections.abc import Callable
 import numpy as np
 
 from shipwake_cli.frame import ShipMotion, ShipState
-from shipwake_cli.physics.motion import HullMotion, SeaCoefficients, ShipResponse, hermite
-from shipwake_cli.physics.motion_rao import ClosedFormRao, RaoModel, ShipHydro
-from shipwake_cli.physics.ocean import OceanTile
+from shipwake_cli.physics.motion import (
+    ClosedFormRao,
+    HullMotion,
+    RaoModel,
+    SeaCoefficients,
+    ShipHydro,
+    ShipResponse,
+    hermite,
+)
+from shipwake_cli.physics.ocean import OceanTile, WaveModes, concat, tile_modes
 from shipwake_cli.physics.track import Track
-from shipwake_cli.physics.wave_modes import WaveModes, concat, tile_modes
 from shipwake_cli.pipeline.params import physics_params
 from shipwake_cli.scenario.model import Scenario, ShipSpec
 
@@ -133,11 +139,22 @@ def ship_states(
 
 
 def scenario_ship_states(scenario: Scenario) -> Callable[[float], tuple[ShipState, ...]]:
-    """``states(t_s)``: the ships of a scenario at any time, without computing any surface."""
-    from shipwake_cli.pipeline.ocean_stage import OceanStage
-    from shipwake_cli.pipeline.ships import build_tracks
+    """``states(t_s)``: the ships of a scenario at any time, without computing any surface.
 
-    tracks = build_tracks(scenario.ships)
-    ocean = OceanStage(scenario.ocean, scenario.seed)
-    motion = MotionStage(scenario, tracks, ocean.tile, ocean.swell)
-    return lambda t_s: ship_states(scenario, tracks, motion, t_s)
+    The sea's modes and the ships' responses are built on the first call (a run
+    whose motion tables hold only frames it computed never builds them).
+    """
+    built: list[tuple[dict, MotionStage]] = []
+
+    def states(t_s: float) -> tuple[ShipState, ...]:
+        if not built:
+            from shipwake_cli.pipeline.ocean_stage import OceanStage
+            from shipwake_cli.pipeline.ships import build_tracks
+
+            tracks = build_tracks(scenario.ships)
+            ocean = OceanStage(scenario.ocean, scenario.seed)
+            built.append((tracks, MotionStage(scenario, tracks, ocean.tile, ocean.swell)))
+        tracks, motion = built[0]
+        return ship_states(scenario, tracks, motion, t_s)
+
+    return states

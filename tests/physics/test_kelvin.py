@@ -14,8 +14,6 @@ import numpy as np
 import pytest
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics import kelvin_geometry as kg
-from shipwake_cli.physics import wake_metrics as wm
 from shipwake_cli.physics.constants import KELVIN_CUSP_THETA_DEG, KELVIN_HALF_ANGLE_DEG, G
 from shipwake_cli.physics.hull import HullDims
 from shipwake_cli.physics.kelvin import (
@@ -25,7 +23,9 @@ from shipwake_cli.physics.kelvin import (
     kelvin_wake_m,
     kelvin_wakes_m,
 )
+from shipwake_cli.physics.kelvin import geometry as kg
 from shipwake_cli.physics.track import Track
+from shipwake_cli.validation import wake_metrics as wm
 
 U = 10.0
 LAMBDA = 2 * math.pi * U**2 / G  # method.md: 64.0 m at 10 m/s
@@ -468,7 +468,7 @@ def test_bad_parameters_are_refused(kwargs):
 def test_ship_frame_lattice_has_kelvins_angles_and_wavelength(heading_deg):
     # a straight track at constant speed: the pattern splatted once on a lattice in the
     # ship's frame, evaluated at the grid's cells wherever the ship is, at any heading
-    from shipwake_cli.physics.kelvin_pattern import KelvinShip
+    from shipwake_cli.physics.kelvin import KelvinShip
 
     h = math.radians(heading_deg)
     c, s = math.cos(h), math.sin(h)
@@ -495,7 +495,7 @@ def test_ship_frame_lattice_is_the_wake_computed_at_each_time_to_the_splats_smoo
     # the same samples splatted on the ship's lattice instead of the grid: the waves
     # agree but for the splat's smoothing of the shortest waves drawn (4 to 8 cells,
     # near the bow); measured rms 0.1 to 0.17 % of the peak, largest 5 to 10 %
-    from shipwake_cli.physics.kelvin_pattern import KelvinShip
+    from shipwake_cli.physics.kelvin import KelvinShip
 
     grid = Grid.from_domain((-150.0, 40.0), (300.0, 200.0), cell)
     track = Track.straight((20.0, 10.0), heading_deg=heading_deg, speed_mps=U)
@@ -516,7 +516,7 @@ def test_ship_frame_lattice_is_the_wake_computed_at_each_time_to_the_splats_smoo
 def test_culling_crest_lines_far_from_the_grid_changes_no_interval(monkeypatch, turn_model):
     # the pairs of crest lines left out by the geometric bound have no live cell in
     # the box: the intervals are those of every pair, on a turning track, small boxes
-    from shipwake_cli.physics import kelvin as kv
+    from shipwake_cli.physics.kelvin import wake as kv
 
     track = Track.from_waypoints(
         [-90, -60, -30, 0, 30], [[-444.6, -288.9], [-200, -446.4], [79.1, -364.6], [200, -100],

@@ -7,7 +7,7 @@ import pytest
 
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics.hull import HullDims
-from shipwake_cli.physics.stern_foam import SternFoamParams, stern_foam
+from shipwake_cli.physics.kelvin import SternFoamParams, stern_foam
 from shipwake_cli.physics.track import Track
 
 HULL = HullDims(length_m=155.0, beam_m=18.0, draft_m=6.9)
@@ -110,7 +110,7 @@ def test_ship_frame_strip_is_the_strip_computed_at_each_time_to_the_splats_smoot
     # the strip's samples splatted once on a lattice in the ship's frame, evaluated at
     # the grid's cells: the same foam but for the splat's smoothing where the strip is
     # a few cells wide (at the stern); measured rms 0.001, largest 0.04 to 0.09
-    from shipwake_cli.physics.stern_foam import SternFoamShip
+    from shipwake_cli.physics.kelvin import SternFoamShip
 
     grid = Grid.from_domain((-300.0, 50.0), (800.0, 400.0), 2.0)
     track = Track.straight((40.0, 30.0), 30.0, 9.0)

@@ -17,7 +17,7 @@ mid-waterline reference point)
   ``Re[A exp(-i |omega_e| t)]`` there gives the response
   ``Re[H A exp(-i |omega_e| t)]``. A RAO is only asked about
   ``omega_e >= 0``: where the ship overtakes a wave (``omega_e < 0``) the
-  caller (:func:`shipwake_cli.physics.motion.overtaken_as_met`) asks about
+  caller (:func:`shipwake_cli.physics.motion.response.overtaken_as_met`) asks about
   the reversed wave at ``|omega_e|`` and conjugates the answer.
 
 The interface is :class:`RaoModel`: anything with ``transfer(waves) -> (6, n)
@@ -176,7 +176,7 @@ class ShipHydro:
 @dataclass(frozen=True)
 class ClosedFormRao:
     """Jensen, Mansour and Olsen's heave and pitch, 1-DOF roll, water-following surge,
-    sway and yaw (see the module notes; compiled in :mod:`shipwake_cli.physics.motion_kernels`).
+    sway and yaw (see the module notes; compiled in :mod:`shipwake_cli.physics.motion.kernels`).
 
     Equal ships give equal models (a frozen dataclass): ships of one type share their
     coefficients.
@@ -185,7 +185,7 @@ class ClosedFormRao:
     ship: ShipHydro
 
     def transfer(self, waves: EncounteredWaves) -> np.ndarray:
-        from shipwake_cli.physics import motion_kernels as mk
+        from shipwake_cli.physics.motion import kernels as mk
 
         k = np.ascontiguousarray(waves.k_rad_m, dtype=np.float64)
         out = np.zeros((6, len(k)), np.complex128)
@@ -205,7 +205,7 @@ class ClosedFormRao:
         self, arrays: object, heading_rad: float, speed_mps: float, dropped_variance: float
     ) -> tuple[np.ndarray, ...]:
         """The kept modes' ``H A`` in one compiled pass (``ResponseCoefficients.of``)."""
-        from shipwake_cli.physics import motion_kernels as mk
+        from shipwake_cli.physics.motion import kernels as mk
 
         hydro = mk.hydro_vector(self.ship)
         return mk.response_coefficients(arrays, hydro, heading_rad, speed_mps, dropped_variance)

@@ -6,7 +6,7 @@ still in its frame (x forward, y to port, origin at the reference point). A
 made once on a lattice of the world grid's cell in that frame, as level-0
 cubic B-spline coefficients, and gives the field at any world cell for any
 pose of the ship: the cell is moved into the ship's frame and the splines
-evaluated there (:mod:`shipwake_cli.physics.ship_frame_kernels`). A cell's
+evaluated there (:mod:`shipwake_cli.physics.splat.ship_frame_kernels`). A cell's
 value is the same bits whether the whole grid, some rows or some cells alone
 are evaluated, and the pattern is drawn the same way whatever the ship's
 heading (the splat's smoothing is that of the ship's lattice, not the grid's).
@@ -21,14 +21,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics.splat import SplatAccumulator
+from shipwake_cli.physics.splat.pyramid import SplatAccumulator
+from shipwake_cli.physics.threads import in_parallel
 
 ROW_BLOCKS = 8
 """Row blocks the grid is evaluated in, on threads side by side (any number gives the same bits)."""
 
 
 def _kernels():
-    from shipwake_cli.physics import ship_frame_kernels
+    from shipwake_cli.physics.splat import ship_frame_kernels
 
     return ship_frame_kernels
 
@@ -170,8 +171,6 @@ class EpochLattices:
         lattice = self.at(t_s)
         if lattice is None:
             return
-        from shipwake_cli.physics.kelvin_pattern import in_parallel
-
         pose = self.pose(t_s)
         blocks = row_blocks(self.grid.ny)
         in_parallel(lambda b: lattice.add_rows(out, self.grid, pose, *b), blocks)

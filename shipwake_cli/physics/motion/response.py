@@ -1,14 +1,14 @@
 """Ship motions in the sea's own modes: a pure function of (ship, sea, time).
 
-For each degree of freedom m (:data:`~shipwake_cli.physics.motion_rao.DOFS`)::
+For each degree of freedom m (:data:`~shipwake_cli.physics.motion.rao.DOFS`)::
 
     xi_m(t) = sum_j Re[H_m(omega_j, beta_j, U) A_j exp(i (k_j . x_s(t) - omega_j t))]
 
-with the modes ``(k_j, omega_j, A_j)`` of :mod:`shipwake_cli.physics.wave_modes`
+with the modes ``(k_j, omega_j, A_j)`` of :mod:`shipwake_cli.physics.ocean.wave_modes`
 (the ocean tile's and the swell's), the ship's reference point ``x_s(t)``,
 heading ``psi(t)`` and speed ``U(t)`` from its track, ``beta_j`` the wave's
 direction minus the heading and ``H`` from a :class:`~shipwake_cli.physics.
-motion_rao.RaoModel`. Where the encounter frequency ``omega_e = omega - k . U``
+motion.rao.RaoModel`. Where the encounter frequency ``omega_e = omega - k . U``
 is negative (the ship overtakes the wave: following seas slower than the
 ship) the model is asked at ``|omega_e|`` for the reversed wave and its
 answer conjugated (:func:`overtaken_as_met`): the oscillator's conjugate
@@ -34,9 +34,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from shipwake_cli.physics.motion_rao import EncounteredWaves, RaoModel
+from shipwake_cli.frame import attitude_matrix
+from shipwake_cli.physics.motion.rao import EncounteredWaves, RaoModel
+from shipwake_cli.physics.ocean import WaveModes
 from shipwake_cli.physics.track import Track
-from shipwake_cli.physics.wave_modes import WaveModes
 
 HullMotion = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
 """motion(t_s (n,)) -> (values (n, 6), rates (n, 6)) of DOFS: what the spray emitters ride."""
@@ -109,12 +110,12 @@ class ResponseCoefficients:
         dropped_variance: float = DROPPED_VARIANCE,
         arrays: object | None = None,
     ) -> ResponseCoefficients:
-        """arrays : the modes' :class:`~shipwake_cli.physics.motion_kernels.ModeArrays`
+        """arrays : the modes' :class:`~shipwake_cli.physics.motion.kernels.ModeArrays`
         (made here if None), for a model with a compiled ``coefficients``."""
         compiled = getattr(rao, "coefficients", None)
         if compiled is not None:
             if arrays is None:
-                from shipwake_cli.physics.motion_kernels import ModeArrays
+                from shipwake_cli.physics.motion.kernels import ModeArrays
 
                 arrays = ModeArrays(modes)
             return cls(*compiled(arrays, heading_rad, speed_mps, dropped_variance))
@@ -175,7 +176,7 @@ class SeaCoefficients:
         found = self._cache.pop(key, None)
         if found is None:
             if self._arrays is None and hasattr(rao, "coefficients"):
-                from shipwake_cli.physics.motion_kernels import ModeArrays
+                from shipwake_cli.physics.motion.kernels import ModeArrays
 
                 self._arrays = ModeArrays(self.modes)
             found = ResponseCoefficients.of(rao, self.modes, key[1], key[2], arrays=self._arrays)
@@ -229,22 +230,6 @@ def hermite(
 
 
 # -- attitude ---------------------------------------------------------------------
-
-
-def attitude_matrix(yaw_rad: np.ndarray, pitch_rad: np.ndarray, roll_rad: np.ndarray) -> np.ndarray:
-    """``Rz(yaw) Ry(pitch) Rx(roll)``: (..., 3, 3) rotations (yaw here includes the heading)."""
-    cz, sz = np.cos(yaw_rad), np.sin(yaw_rad)
-    cy, sy = np.cos(pitch_rad), np.sin(pitch_rad)
-    cx, sx = np.cos(roll_rad), np.sin(roll_rad)
-    rows = [
-        [cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx],
-        [sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx],
-        [-sy, cy * sx, cy * cx],
-    ]
-    shape = np.broadcast(cz, cy, cx).shape
-    return np.stack(
-        [np.stack([np.broadcast_to(v, shape) for v in row], axis=-1) for row in rows], axis=-2
-    )
 
 
 def attitude_quaternion(

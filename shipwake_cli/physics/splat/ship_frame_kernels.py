@@ -1,11 +1,11 @@
-"""Compiled evaluation of ship-frame splat lattices (:mod:`shipwake_cli.physics.ship_frame`).
+"""Compiled evaluation of ship-frame splat lattices (:mod:`shipwake_cli.physics.splat.ship_frame`).
 
 A lattice holds the level-0 cubic B-spline coefficients of some splat layers
 (each a ``(sum w v, sum w)`` pair, :class:`~shipwake_cli.physics.splat.SplatAccumulator`)
 on a grid in a ship's frame, interleaved per node: ``coeff[u, v, 2 l + {0, 1}]``.
 A world cell is moved into that frame, the splines of every layer are
 evaluated there (16 nodes, float32 sums in a fixed order) and each layer is
-normalised as the grid's splat is (:func:`~shipwake_cli.physics.splat_kernels._normalised`);
+normalised as the grid's splat is (:func:`~shipwake_cli.physics.splat.kernels._normalised`);
 the layers' values add. Every cell's value is one fixed sequence of float
 operations on its row, column and the pose, whichever other cells are
 evaluated with it (the whole grid, some rows, or scattered cells).
@@ -16,8 +16,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from shipwake_cli.physics.splat import MARGIN_NODES as MARGIN
-from shipwake_cli.physics.splat_kernels import _normalised
+from shipwake_cli.physics.splat.kernels import _normalised
+from shipwake_cli.physics.splat.layout import MARGIN_NODES as MARGIN
 
 _JIT = {"cache": True, "nogil": True, "error_model": "numpy"}
 _F = np.float32

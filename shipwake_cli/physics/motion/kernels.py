@@ -1,7 +1,7 @@
-"""Compiled closed-form RAOs (:mod:`shipwake_cli.physics.motion_rao`) and the motion coefficients.
+"""Compiled closed-form RAOs (:mod:`shipwake_cli.physics.motion.rao`) and the motion coefficients.
 
 :func:`closed_form` is the closed form of one mode, written once: both
-:meth:`~shipwake_cli.physics.motion_rao.ClosedFormRao.transfer` (any waves)
+:meth:`~shipwake_cli.physics.motion.rao.ClosedFormRao.transfer` (any waves)
 and :func:`response_coefficients` (the ``C = H A`` of every mode of a sea for
 one heading and speed, :class:`~shipwake_cli.physics.motion.ResponseCoefficients`)
 call it. A mode's value is one fixed sequence of float64 operations on its own
@@ -27,7 +27,7 @@ BLOCK = 32768
 
 
 def hydro_vector(ship) -> np.ndarray:
-    """A :class:`~shipwake_cli.physics.motion_rao.ShipHydro` as the kernels' float64 parameters:
+    """A :class:`~shipwake_cli.physics.motion.rao.ShipHydro` as the kernels' float64 parameters:
     length, beam, draught, block coefficient, roll frequency, roll damping, horizontal."""
     return np.array(
         [

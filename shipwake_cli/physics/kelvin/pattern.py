@@ -6,10 +6,10 @@ path back, with the same age, so the same heights). :class:`KelvinShip`
 then computes the pattern's columns (crest points, heights, areas and sample
 counts between neighbouring crest lines, :mod:`shipwake_cli.physics.kelvin`)
 once, in the ship's frame, for the part of the plane the grid covers during
-an epoch of :data:`~shipwake_cli.physics.ship_frame.EPOCH_S` seconds, splats
+an epoch of :data:`~shipwake_cli.physics.splat.ship_frame.EPOCH_S` seconds, splats
 them there on a lattice of the grid's cell, and at each time evaluates that
 lattice at the grid's cells wherever the ship is
-(:mod:`shipwake_cli.physics.ship_frame`). The epoch of a time is fixed
+(:mod:`shipwake_cli.physics.splat.ship_frame`). The epoch of a time is fixed
 (``floor(t / EPOCH_S)``), so a frame's wake is the same function of the frame
 whatever was computed before. Any other track (turning, changing speed, or
 starting from rest) computes the columns at every time and splats them on the
@@ -22,43 +22,26 @@ landing test relies on.
 
 from __future__ import annotations
 
-import os
-import threading
 from collections import OrderedDict
-from collections.abc import Callable, Sequence
-from concurrent.futures import ThreadPoolExecutor
-from typing import TypeVar
+from collections.abc import Callable
 
 import numpy as np
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics import kelvin as kv
 from shipwake_cli.physics.hull import HullDims
-from shipwake_cli.physics.ship_frame import EpochLattices, FrameLattice, box_in_frame, lattice_over
-from shipwake_cli.physics.splat import SplatAccumulator
+from shipwake_cli.physics.kelvin import wake as kv
+from shipwake_cli.physics.splat import (
+    EpochLattices,
+    FrameLattice,
+    SplatAccumulator,
+    box_in_frame,
+    lattice_over,
+)
+from shipwake_cli.physics.threads import in_parallel
 from shipwake_cli.physics.track import Track
-
-_THREADS: ThreadPoolExecutor | None = None
-_THREAD_PREFIX = "shipwake-splat"
-
-
-def in_parallel(fn: Callable[[T], R], items: Sequence[T]) -> list[R]:
-    """``[fn(x) for x in items]`` on up to as many threads as this process has cores
-    (one after the other when called from one of those threads)."""
-    global _THREADS
-    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-    nested = threading.current_thread().name.startswith(_THREAD_PREFIX)
-    if len(items) < 2 or (cores or 1) < 2 or nested:
-        return [fn(x) for x in items]
-    if _THREADS is None:
-        _THREADS = ThreadPoolExecutor(min(cores or 1, 4), thread_name_prefix=_THREAD_PREFIX)
-    return list(_THREADS.map(fn, items))
-
 
 _TIMES_KEPT = 3
 """Times of a turning ship whose whole-grid columns are kept (the cells of a frame reuse them)."""
-T = TypeVar("T")
-R = TypeVar("R")
 
 
 def is_stationary(track: Track) -> bool:

@@ -26,8 +26,13 @@ import numpy as np
 
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics.hull import HullDims
-from shipwake_cli.physics.ship_frame import EpochLattices, FrameLattice, lattice_over
-from shipwake_cli.physics.splat import SplatAccumulator, sample_levels
+from shipwake_cli.physics.splat import (
+    EpochLattices,
+    FrameLattice,
+    SplatAccumulator,
+    lattice_over,
+    sample_levels,
+)
 from shipwake_cli.physics.track import Track
 
 _STEP_S = 0.5
@@ -138,7 +143,7 @@ class SternFoamShip:
     """One ship's stern foam at any time; on a straight track at constant speed for all
     time (``stationary``) the strip stands still in the ship's frame, so its samples are
     computed once there, splatted on a lattice of the grid's cell there and evaluated at
-    the grid's cells wherever the ship is (:mod:`shipwake_cli.physics.ship_frame`)."""
+    the grid's cells wherever the ship is (:mod:`shipwake_cli.physics.splat.ship_frame`)."""
 
     def __init__(
         self, track: Track, hull: HullDims, params: SternFoamParams, grid: Grid, stationary: bool
