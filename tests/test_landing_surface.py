@@ -93,3 +93,16 @@ def test_frame_alone_equals_the_sequential_frame(tmp_path):
             np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
     np.testing.assert_array_equal(last.surface.foam, frames[-1].surface.foam)
     np.testing.assert_array_equal(last.surface.height, frames[-1].surface.height)
+
+
+@pytest.mark.parametrize(("count", "spread"), [(1, 1), (10, 3), (2000, 40), (3000, 5000)])
+def test_distinct_cells_are_numpys_unique_of_the_flat_index(count, spread):
+    from shipwake_cli.pipeline.surface import distinct_cells
+
+    rng = np.random.default_rng(count)
+    rows = rng.integers(100, 100 + spread, count)
+    cols = rng.integers(50, 50 + spread, count)
+    got_rows, got_cols, where = distinct_cells(rows, cols)
+    cells, inverse = np.unique(rows * 9000 + cols, return_inverse=True)
+    np.testing.assert_array_equal(got_rows * 9000 + got_cols, cells)
+    np.testing.assert_array_equal(where, inverse)

@@ -80,6 +80,7 @@ class Track:
     _table_t: np.ndarray = field(init=False, repr=False)
     _table_s: np.ndarray = field(init=False, repr=False)
     _linear: np.ndarray = field(init=False, repr=False)
+    _steady: bool = field(init=False, repr=False)
 
     @classmethod
     def from_waypoints(
@@ -125,6 +126,9 @@ class Track:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "_linear", _linear_segments(self))
+        moving = bool(np.linalg.norm(self.tangents_mps[0]) > 0.0)
+        steady = len(self.times_s) == 2 and self.extend_back and moving and bool(self._linear[0])
+        object.__setattr__(self, "_steady", steady)
         t_tab, s_tab = self._path_length_table()
         object.__setattr__(self, "_table_t", t_tab)
         object.__setattr__(self, "_table_s", s_tab)
@@ -162,6 +166,9 @@ class Track:
         """World position at times ``t_s``: (..., 2) metres."""
         t = np.asarray(t_s, dtype=np.float64)
         flat = t.reshape(-1)
+        if self._steady:  # one velocity at all times: the line itself, a few operations
+            out = self.points_m[0] + self.tangents_mps[0] * (flat - self.times_s[0])[:, None]
+            return out.reshape((*t.shape, 2))
         out = self._hermite(flat, derivative=False)
         before = flat < self.times_s[0]
         after = flat > self.times_s[-1]
@@ -179,6 +186,8 @@ class Track:
         """World velocity at times ``t_s``: (..., 2) m/s."""
         t = np.asarray(t_s, dtype=np.float64)
         flat = t.reshape(-1)
+        if self._steady:
+            return np.broadcast_to(self.tangents_mps[0], (*t.shape, 2)).copy()
         out = self._hermite(flat, derivative=True)
         before = flat < self.times_s[0]
         after = flat > self.times_s[-1]
@@ -203,8 +212,7 @@ class Track:
     @property
     def steady(self) -> bool:
         """The ship runs at one velocity at all times: two waypoints, under way before."""
-        moving = bool(np.linalg.norm(self.tangents_mps[0]) > 0.0)
-        return len(self.times_s) == 2 and self.extend_back and moving and bool(self._linear[0])
+        return self._steady
 
     # -- path length ----------------------------------------------------------
 

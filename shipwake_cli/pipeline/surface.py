@@ -115,9 +115,32 @@ class LandingSurface:
         the arithmetic of :meth:`Grid.sample_bilinear`."""
         g = self.grid
         r0, r1, c0, c1, fr, fc = g.bilinear_taps(x_m, y_m)
-        flat = np.concatenate([r0 * g.nx + c0, r0 * g.nx + c1, r1 * g.nx + c0, r1 * g.nx + c1])
-        cells, where = np.unique(flat, return_inverse=True)
-        self.cells_evaluated += len(cells)
+        rows, cols, where = distinct_cells(np.concatenate([r0, r0, r1, r1]),
+                                           np.concatenate([c0, c1, c0, c1]))  # fmt: skip
+        self.cells_evaluated += len(rows)
         self._frames_evaluated.add(frame)
-        values = self._at_cells(frame, cells // g.nx, cells % g.nx)[where].reshape(4, -1)
+        values = self._at_cells(frame, rows, cols)[where].reshape(4, -1)
         return bilinear(*values, fr, fc)
+
+
+def distinct_cells(rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, ...]:
+    """The distinct cells among (rows, cols) in row-major order, and where each input cell
+    is among them: ``np.unique`` of the flat index, by marking a window around the cells
+    (droplets sit near their hull) instead of sorting them."""
+    if len(rows) == 0:
+        empty = np.zeros(0, np.int64)
+        return empty, empty, empty
+    r_lo, c_lo = int(rows.min()), int(cols.min())
+    width = int(cols.max()) - c_lo + 1
+    local = (rows - r_lo) * width + (cols - c_lo)
+    size = (int(rows.max()) - r_lo + 1) * width
+    if size > 16 * len(rows) + 4096:  # cells spread far apart: sorting is cheaper
+        ids, where = np.unique(local, return_inverse=True)
+    else:
+        marked = np.zeros(size, bool)
+        marked[local] = True
+        ids = np.flatnonzero(marked)
+        index = np.empty(size, np.int64)
+        index[ids] = np.arange(len(ids))
+        where = index[local]
+    return ids // width + r_lo, ids % width + c_lo, where

@@ -10,7 +10,7 @@ an epoch of :data:`~shipwake_cli.physics.splat.ship_frame.EPOCH_S` seconds, spla
 them there on a lattice of the grid's cell, and at each time evaluates that
 lattice at the grid's cells wherever the ship is
 (:mod:`shipwake_cli.physics.splat.ship_frame`). The epoch of a time is fixed
-(``floor(t / EPOCH_S)``), so a frame's wake is the same function of the frame
+(``floor(t / EPOCH_S + 1/2)``), so a frame's wake is the same function of the frame
 whatever was computed before. Any other track (turning, changing speed, or
 starting from rest) computes the columns at every time and splats them on the
 grid, as :func:`~shipwake_cli.physics.kelvin.kelvin_wake_m` does.

@@ -256,3 +256,20 @@ def response_coefficients(
         total += totals[b]
     keep, real, imag, kept_omega_e = _kept(coef, omega_e, dropped_variance * total / max(n, 1))
     return real, imag, arrays.kx[keep], arrays.ky[keep], arrays.omega[keep], kept_omega_e
+
+
+@njit(**_JIT)
+def motion_sums(real, imag, kx, ky, omega, omega_e, x_m, y_m, t_s, values, rates):
+    """``values[d] = sum_j Re[C_dj e^{i phi_j}]`` and ``rates[d] = sum_j omega_e,j
+    Im[C_dj e^{i phi_j}]`` (rates as d/dt of the encountered phase), ``phi_j = kx_j x +
+    ky_j y - omega_j t``: one pass over the modes, in their order."""
+    for d in range(6):
+        values[d] = 0.0
+        rates[d] = 0.0
+    for j in range(kx.shape[0]):
+        phase = (kx[j] * x_m + ky[j] * y_m) - omega[j] * t_s
+        cos, sin = math.cos(phase), math.sin(phase)
+        for d in range(6):
+            re, im = real[d, j], imag[d, j]
+            values[d] += re * cos - im * sin
+            rates[d] += (re * sin + im * cos) * omega_e[j]

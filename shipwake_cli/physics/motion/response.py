@@ -148,13 +148,14 @@ def response(
 
     position_m : the ship's reference point at ``t_s`` (world x, y, m)
     """
+    from shipwake_cli.physics.motion.kernels import motion_sums  # numba starts on first use
+
     c = coefficients
-    phase = c.kx_rad_m * position_m[0] + c.ky_rad_m * position_m[1]
-    phase -= c.omega_rad_s * float(t_s)
-    cos, sin = np.cos(phase), np.sin(phase)
-    values = (c.real * cos - c.imag * sin).sum(axis=1)
-    quadrature = (c.real * sin + c.imag * cos) * c.omega_e_rad_s
-    return values, quadrature.sum(axis=1)
+    values, rates = np.empty(6), np.empty(6)
+    x, y = float(position_m[0]), float(position_m[1])
+    args = (c.real, c.imag, c.kx_rad_m, c.ky_rad_m, c.omega_rad_s, c.omega_e_rad_s)
+    motion_sums(*args, x, y, float(t_s), values, rates)
+    return values, rates
 
 
 class SeaCoefficients:

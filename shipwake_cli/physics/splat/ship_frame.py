@@ -111,7 +111,15 @@ def lattice_over(region: tuple[float, float, float, float], cell_m: float) -> Gr
 
 
 EPOCH_S = 16.0
-"""Seconds of ship motion one lattice serves (the epoch of a time is ``floor(t / EPOCH_S)``)."""
+"""Seconds of ship motion one lattice serves. The epoch of a time is
+``floor(t / EPOCH_S + 1/2)``: epochs are centred on t = 0, so a shot from t = 0 and the
+spray's look-back before it (seconds) are served by one lattice, not two."""
+
+
+def epoch_of(t_s: float) -> int:
+    """The epoch serving time ``t_s`` (see :data:`EPOCH_S`)."""
+    return int(np.floor(t_s / EPOCH_S + 0.5))
+
 
 EPOCHS_KEPT = 2
 """Lattices kept per ship: a frame's and the look-back's before it."""
@@ -153,13 +161,13 @@ class EpochLattices:
         pad = (PAD_CELLS + 0.5) * self.grid.cell_size_m
         xmin, xmax, ymin, ymax = self.grid.bounds_m()
         box = (xmin - pad, xmax + pad, ymin - pad, ymax + pad)
-        ends = [self.pose(epoch * EPOCH_S), self.pose((epoch + 1) * EPOCH_S)]
+        ends = [self.pose((epoch - 0.5) * EPOCH_S), self.pose((epoch + 0.5) * EPOCH_S)]
         pts = np.concatenate([box_in_frame(box, p, h) for p, h in ends])
         return (pts[:, 0].min(), pts[:, 0].max(), pts[:, 1].min(), pts[:, 1].max())
 
     def at(self, t_s: float) -> FrameLattice | None:
         """The lattice serving time ``t_s``."""
-        epoch = int(np.floor(t_s / EPOCH_S))
+        epoch = epoch_of(t_s)
         if epoch not in self._kept:
             while len(self._kept) >= EPOCHS_KEPT:
                 self._kept.pop(next(iter(self._kept)))
