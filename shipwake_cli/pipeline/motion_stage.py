@@ -24,6 +24,7 @@ from shipwake_cli.physics.motion import (
     ShipHydro,
     ShipResponse,
     hermite,
+    response_block,
 )
 from shipwake_cli.physics.ocean import OceanTile, WaveModes, concat, tile_modes
 from shipwake_cli.physics.track import Track
@@ -35,6 +36,10 @@ RAO_MODELS: dict[str, Callable[[ShipHydro], RaoModel]] = {"closed-form": ClosedF
 
 NODE_CACHE = 512
 """Frame-time motions kept per ship (the spray looks back a few seconds)."""
+
+BLOCK_NODES = 16
+"""Frame times whose motions a ship at one velocity gets in one pass over the sea's modes
+(fixed blocks from frame time 0: a time's motion does not depend on which frames run)."""
 
 
 def ship_hydro(ship: ShipSpec) -> ShipHydro:
@@ -84,11 +89,35 @@ class MotionStage:
         t = float(t_s)
         found = memo.get(t)
         if found is None:
+            node = round(t * self.fps)
+            if self.tracks[name].steady and node / self.fps == t:
+                self._block(name, node // BLOCK_NODES)
+                return memo[t]
             found = self.responses[name].on_track(self.tracks[name], t)
-            memo[t] = found
-            if len(memo) > NODE_CACHE:
-                memo.popitem(last=False)
+            self._keep(memo, t, found)
         return found
+
+    def _block(self, name: str, block: int) -> None:
+        """The motions at the frame times of ``block`` (:data:`BLOCK_NODES` frames from frame
+        time ``block * BLOCK_NODES / fps``) of a ship at one velocity, in one pass."""
+        track, first = self.tracks[name], block * BLOCK_NODES
+        t0 = first / self.fps
+        pos = track.position_m(t0)
+        coefficients = self.responses[name].coefficients(
+            float(track.heading_rad(t0)), float(track.speed_mps(t0))
+        )
+        values, rates = response_block(
+            coefficients, (float(pos[0]), float(pos[1])), t0, 1.0 / self.fps, BLOCK_NODES
+        )
+        memo = self._values[name]
+        for k in range(BLOCK_NODES):
+            self._keep(memo, (first + k) / self.fps, (values[k], rates[k]))
+
+    @staticmethod
+    def _keep(memo: OrderedDict, t: float, found: tuple[np.ndarray, np.ndarray]) -> None:
+        memo[t] = found
+        if len(memo) > NODE_CACHE:
+            memo.popitem(last=False)
 
     def motion(self, name: str, t_s: float) -> ShipMotion:
         """The ship's motion at ``t_s`` (zeros when off)."""

@@ -260,3 +260,25 @@ def test_hermite_is_exact_for_cubics():
     s = 0.5 + (t / 0.5 - 1.0) * 0.5
     np.testing.assert_allclose(v[:, 0], f(s), atol=1e-12)
     np.testing.assert_allclose(r[:, 0], df(s), atol=1e-12)
+
+
+def test_a_block_of_frame_times_is_the_response_at_each_time():
+    # a ship at one velocity: the phases turned by products over 16 frame times give the
+    # sum computed at each time on its own, to rounding
+    from shipwake_cli.physics.motion import ResponseCoefficients, response, response_block
+
+    rng = np.random.default_rng(4)
+    m, velocity, start = 20000, np.array([6.0, -2.0]), np.array([40.0, -15.0])
+    kx, ky = rng.uniform(-0.3, 0.3, m), rng.uniform(-0.3, 0.3, m)
+    omega = np.sqrt(9.81 * np.hypot(kx, ky))
+    coefficients = ResponseCoefficients(
+        rng.standard_normal((6, m)), rng.standard_normal((6, m)), kx, ky, omega,
+        omega - (kx * velocity[0] + ky * velocity[1]),
+    )  # fmt: skip
+    values, rates = response_block(coefficients, tuple(start), -3.5, 1 / 24, 16)
+    for k in range(16):
+        t = -3.5 + k / 24
+        want, want_rates = response(coefficients, tuple(start + velocity * (k / 24)), t)
+        np.testing.assert_allclose(values[k], want, rtol=0, atol=1e-11 * np.abs(want).max())
+        scale = np.abs(want_rates).max()
+        np.testing.assert_allclose(rates[k], want_rates, rtol=0, atol=1e-11 * scale)

@@ -33,6 +33,7 @@ from shipwake_cli.physics.motion.response import (
     euler_from_matrix,
     hermite,
     response,
+    response_block,
     rigid_motion,
 )
 
@@ -58,5 +59,6 @@ __all__ = [
     "imo_roll_coefficient",
     "imo_roll_period_s",
     "response",
+    "response_block",
     "rigid_motion",
 ]

@@ -273,3 +273,28 @@ def motion_sums(real, imag, kx, ky, omega, omega_e, x_m, y_m, t_s, values, rates
             re, im = real[d, j], imag[d, j]
             values[d] += re * cos - im * sin
             rates[d] += (re * sin + im * cos) * omega_e[j]
+
+
+@njit(**_JIT)
+def motion_block(real, imag, kx, ky, omega, omega_e, x_m, y_m, t_s, dt_s, values, rates):
+    """:func:`motion_sums` at ``len(values)`` times ``t_s + n dt_s`` of a ship at one
+    velocity, at ``(x_m, y_m)`` at ``t_s``: each mode's phase turns by ``-omega_e dt``
+    per step (its rotation applied as a complex product after one cosine and sine).
+    values, rates : (count, 6), written."""
+    count = values.shape[0]
+    for n in range(count):
+        for d in range(6):
+            values[n, d] = 0.0
+            rates[n, d] = 0.0
+    for j in range(kx.shape[0]):
+        phase = (kx[j] * x_m + ky[j] * y_m) - omega[j] * t_s
+        zr, zi = math.cos(phase), math.sin(phase)
+        step = -omega_e[j] * dt_s
+        rr, ri = math.cos(step), math.sin(step)
+        we = omega_e[j]
+        for n in range(count):
+            for d in range(6):
+                re, im = real[d, j], imag[d, j]
+                values[n, d] += re * zr - im * zi
+                rates[n, d] += (re * zi + im * zr) * we
+            zr, zi = zr * rr - zi * ri, zr * ri + zi * rr

@@ -158,6 +158,29 @@ def response(
     return values, rates
 
 
+def response_block(
+    coefficients: ResponseCoefficients,
+    position_m: tuple[float, float],
+    t_s: float,
+    dt_s: float,
+    count: int,
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`response` at ``count`` times ``t_s + n dt_s`` of a ship at the one velocity
+    the coefficients were made for (``position_m`` at ``t_s``): two (count, 6) float64
+    arrays, one pass over the modes.
+
+    Equal to :func:`response` at each time to rounding (1e-12 of the motion; the phases
+    are turned by products instead of each taken by its own cosine and sine)."""
+    from shipwake_cli.physics.motion.kernels import motion_block
+
+    c = coefficients
+    values, rates = np.empty((count, 6)), np.empty((count, 6))
+    args = (c.real, c.imag, c.kx_rad_m, c.ky_rad_m, c.omega_rad_s, c.omega_e_rad_s)
+    motion_block(*args, float(position_m[0]), float(position_m[1]), float(t_s), float(dt_s),
+                 values, rates)  # fmt: skip
+    return values, rates
+
+
 class SeaCoefficients:
     """H A of one sea, computed once per (model, heading, speed) for every ship in it.
 
