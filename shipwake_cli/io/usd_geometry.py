@@ -216,8 +216,11 @@ def extent_of(points: np.ndarray, pad: np.ndarray | float = 0.0) -> np.ndarray:
     if len(points) == 0:
         return np.zeros((2, 3), np.float32)
     if np.ndim(pad) == 0 and float(pad) == 0.0:
-        # min and max are exact, so no float64 copy is needed for the same box
-        return np.stack([points.min(axis=0), points.max(axis=0)]).astype(np.float32)
+        # min and max are exact, so no float64 copy is needed for the same box; each
+        # column reduced on its own (a reduction down the rows of (n, 3) strides badly)
+        lo = [points[:, i].min() for i in range(points.shape[1])]
+        hi = [points[:, i].max() for i in range(points.shape[1])]
+        return np.array([lo, hi], dtype=np.float32)
     p = np.asarray(points, np.float64)
     r = np.asarray(pad, np.float64).reshape(-1, 1) if np.ndim(pad) else float(pad)
     lo = (p - r).min(axis=0)

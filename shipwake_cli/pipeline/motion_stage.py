@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections import OrderedDict
 from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor
 
 import numpy as np
 
@@ -36,6 +37,9 @@ RAO_MODELS: dict[str, Callable[[ShipHydro], RaoModel]] = {"closed-form": ClosedF
 
 NODE_CACHE = 512
 """Frame-time motions kept per ship (the spray looks back a few seconds)."""
+
+AHEAD_NODES = 4
+"""Frame times ahead whose motions a turning ship's stage starts on a thread."""
 
 BLOCK_NODES = 16
 """Frame times whose motions a ship at one velocity gets in one pass over the sea's modes
@@ -77,6 +81,8 @@ class MotionStage:
         self._values: dict[str, OrderedDict[float, tuple[np.ndarray, np.ndarray]]] = {
             name: OrderedDict() for name in self.responses
         }
+        self._ahead: dict[tuple[str, float], Future] = {}
+        self._pool: ThreadPoolExecutor | None = None
 
     def moves(self, name: str) -> bool:
         return name in self.responses
@@ -90,12 +96,30 @@ class MotionStage:
         found = memo.get(t)
         if found is None:
             node = round(t * self.fps)
-            if self.tracks[name].steady and node / self.fps == t:
+            on_node = node / self.fps == t
+            if self.tracks[name].steady and on_node:
                 self._block(name, node // BLOCK_NODES)
                 return memo[t]
-            found = self.responses[name].on_track(self.tracks[name], t)
+            ahead = self._ahead.pop((name, t), None)
+            found = self.responses[name].on_track(self.tracks[name], t) if ahead is None \
+                else ahead.result()  # fmt: skip
             self._keep(memo, t, found)
+            if on_node:
+                self._compute_ahead(name, node)
         return found
+
+    def _compute_ahead(self, name: str, node: int) -> None:
+        """Start the motions of the next :data:`AHEAD_NODES` frame times of a ship whose
+        track turns or changes speed (a set of coefficients each) on a thread: the
+        compiled passes run beside the frame's other work; each is the value
+        :meth:`at` would compute, whenever it is computed."""
+        if self._pool is None:
+            self._pool = ThreadPoolExecutor(1, thread_name_prefix="shipwake-motion-ahead")
+        memo, track = self._values[name], self.tracks[name]
+        for k in range(1, AHEAD_NODES + 1):
+            t = (node + k) / self.fps
+            if t not in memo and (name, t) not in self._ahead:
+                self._ahead[(name, t)] = self._pool.submit(self.responses[name].on_track, track, t)
 
     def _block(self, name: str, block: int) -> None:
         """The motions at the frame times of ``block`` (:data:`BLOCK_NODES` frames from frame

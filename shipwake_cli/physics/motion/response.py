@@ -29,6 +29,7 @@ about the mid-waterline reference point, which heaves along the vertical.
 from __future__ import annotations
 
 import math
+import threading
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -194,19 +195,23 @@ class SeaCoefficients:
         self.keep = keep
         self._arrays: object | None = None
         self._cache: dict[tuple, ResponseCoefficients] = {}
+        self._lock = threading.Lock()  # ships' motions may be computed ahead on a thread
 
     def get(self, rao: RaoModel, heading_rad: float, speed_mps: float) -> ResponseCoefficients:
         key = (rao, float(heading_rad), float(speed_mps))
-        found = self._cache.pop(key, None)
-        if found is None:
+        with self._lock:
+            found = self._cache.get(key)
             if self._arrays is None and hasattr(rao, "coefficients"):
                 from shipwake_cli.physics.motion.kernels import ModeArrays
 
                 self._arrays = ModeArrays(self.modes)
+        if found is None:  # computed outside the lock (the same bits whoever computes it)
             found = ResponseCoefficients.of(rao, self.modes, key[1], key[2], arrays=self._arrays)
-        self._cache[key] = found
-        while len(self._cache) > self.keep:
-            self._cache.pop(next(iter(self._cache)))
+        with self._lock:
+            self._cache.pop(key, None)
+            self._cache[key] = found
+            while len(self._cache) > self.keep:
+                self._cache.pop(next(iter(self._cache)))
         return found
 
 
