@@ -151,15 +151,17 @@ class Track:
         p0, p1 = self.points_m[idx], self.points_m[idx + 1]
         m0, m1 = self.tangents_mps[idx] * dt[:, None], self.tangents_mps[idx + 1] * dt[:, None]
         u = u[:, None]
+        u2 = u * u  # products, not powers: a power is a pow() call per element
         if derivative:
-            h00, h10 = 6 * u**2 - 6 * u, 3 * u**2 - 4 * u + 1
-            h01, h11 = -6 * u**2 + 6 * u, 3 * u**2 - 2 * u
+            h00, h10 = 6 * u2 - 6 * u, 3 * u2 - 4 * u + 1
+            h01, h11 = -6 * u2 + 6 * u, 3 * u2 - 2 * u
             out = (h00 * p0 + h10 * m0 + h01 * p1 + h11 * m1) / dt[:, None]
             line = self._linear[idx]
             out[line] = self.tangents_mps[idx[line]]  # one velocity: exactly, at every time
             return out
-        h00, h10 = 2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u
-        h01, h11 = -2 * u**3 + 3 * u**2, u**3 - u**2
+        u3 = u2 * u
+        h00, h10 = 2 * u3 - 3 * u2 + 1, u3 - 2 * u2 + u
+        h01, h11 = -2 * u3 + 3 * u2, u3 - u2
         return h00 * p0 + h10 * m0 + h01 * p1 + h11 * m1
 
     def position_m(self, t_s: np.ndarray | float) -> np.ndarray:
