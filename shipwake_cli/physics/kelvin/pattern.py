@@ -40,6 +40,9 @@ from shipwake_cli.physics.splat import (
 from shipwake_cli.physics.threads import in_parallel
 from shipwake_cli.physics.track import Track
 
+_FRAMES_KEPT = 256
+"""Times of a turning ship whose crest lines are kept (more than the spray's look-back at
+the defaults, 97 frames, for every ship's droplets in turn; a few MB)."""
 _TIMES_KEPT = 3
 """Times of a turning ship whose whole-grid columns are kept (the cells of a frame reuse them)."""
 
@@ -84,6 +87,7 @@ class KelvinShip:
         self.track, self.hull, self.params, self.grid = track, hull, params, grid
         self.stationary = is_stationary(track)
         self._times: OrderedDict[float, tuple[kv._Frame, _Pattern]] = OrderedDict()
+        self._frames: OrderedDict[float, kv._Frame] = OrderedDict()
         if self.stationary:
             speed = float(np.linalg.norm(track.tangents_mps[0]))
             canonical = Track.straight((0.0, 0.0), 0.0, speed, extend_back=True)
@@ -118,7 +122,7 @@ class KelvinShip:
         the whole grid has them, so the same bits."""
         cached = self._times.get(t_s)
         if cached is None:
-            f = kv.frame_for_cell(self.grid.cell_size_m, self.track, self.hull, t_s, self.params)
+            f = self._crest_frame(t_s)
             if bounds != self._grid_box():
                 return f, [kv._sheet_columns(f, lo, hi, bounds) for lo, hi in kv._sheets(f.paper)]
             cached = (f, _Pattern(f, bounds))
@@ -127,6 +131,19 @@ class KelvinShip:
                 self._times.popitem(last=False)
         f, pattern = cached
         return f, self._select(f, pattern, np.zeros(2), 0.0, bounds)
+
+    def _crest_frame(self, t_s: float) -> kv._Frame:
+        """The crest lines at ``t_s`` of a track that is not straight, kept for the
+        :data:`_FRAMES_KEPT` latest times: each ship's droplets test the look-back's
+        frames in turn, so every ship's waves are asked at those times once per ship."""
+        f = self._frames.pop(t_s, None)
+        if f is None:
+            cell = self.grid.cell_size_m
+            f = kv.frame_for_cell(cell, self.track, self.hull, t_s, self.params)
+        self._frames[t_s] = f
+        while len(self._frames) > _FRAMES_KEPT:
+            self._frames.popitem(last=False)
+        return f
 
     @staticmethod
     def _select(
