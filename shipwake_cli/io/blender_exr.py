@@ -46,14 +46,10 @@ WORLD_MAPS = ("disp", "foam")
 CHANNELS = ("R", "G", "B", "A")
 
 
-def _half(plane: np.ndarray) -> np.ndarray:
-    return to_half(plane)
-
-
 def _rgba(r: np.ndarray, g: np.ndarray, b: np.ndarray) -> dict[str, np.ndarray]:
     """Half-float RGBA planes, A = 1; planes already half and contiguous are used as they are."""
     one = np.ones(r.shape, np.float16)
-    return {"R": _half(r), "G": _half(g), "B": _half(b), "A": one}
+    return {"R": to_half(r), "G": to_half(g), "B": to_half(b), "A": one}
 
 
 def tile_to_blender(field: np.ndarray) -> np.ndarray:
@@ -66,7 +62,7 @@ def tile_to_blender(field: np.ndarray) -> np.ndarray:
 def _tile_half(field: np.ndarray) -> np.ndarray:
     """``tile_to_blender`` as contiguous half floats (converted first: the same values, less
     memory moved)."""
-    return _half(tile_to_blender(_half(field)))
+    return to_half(tile_to_blender(to_half(field)))
 
 
 def tile_maps(tile: OceanTileFields) -> dict[str, dict[str, np.ndarray]]:
@@ -84,7 +80,7 @@ def tile_maps(tile: OceanTileFields) -> dict[str, dict[str, np.ndarray]]:
 def world_maps(frame: Frame) -> dict[str, dict[str, np.ndarray]]:
     """disp and foam RGBA channels of the whole domain (row 0 = north = top, as the grid)."""
     s = frame.surface
-    foam = _half(s.foam)
+    foam = to_half(s.foam)
     return {"disp": _rgba(s.dx, s.height, s.dy), "foam": _rgba(foam, foam, foam)}
 
 

@@ -16,12 +16,13 @@ import numpy as np
 
 
 def to_half(array: np.ndarray) -> np.ndarray:
-    """``np.ascontiguousarray(array, dtype=np.float16)`` for float32 (and float64) arrays."""
-    if array.dtype == np.float16:
-        return np.ascontiguousarray(array)
+    """``np.ascontiguousarray(array, dtype=np.float16)``, compiled for float32 arrays (any
+    other dtype goes through numpy: float64 rounded to float32 first could round twice)."""
+    if array.dtype != np.float32:
+        return np.ascontiguousarray(array, dtype=np.float16)
     from shipwake_cli.io.half_kernels import float32_to_half_bits  # numba starts on first use
 
-    src = np.ascontiguousarray(array, dtype=np.float32)
+    src = np.ascontiguousarray(array)
     out = np.empty(src.shape, np.uint16)
     float32_to_half_bits(src.reshape(-1), out.reshape(-1))
     return out.view(np.float16)

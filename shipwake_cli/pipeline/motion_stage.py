@@ -101,8 +101,10 @@ class MotionStage:
                 self._block(name, node // BLOCK_NODES)
                 return memo[t]
             ahead = self._ahead.pop((name, t), None)
-            found = self.responses[name].on_track(self.tracks[name], t) if ahead is None \
-                else ahead.result()  # fmt: skip
+            if ahead is not None:
+                found = ahead.result()
+            else:
+                found = self.responses[name].on_track(self.tracks[name], t)
             self._keep(memo, t, found)
             if on_node:
                 self._compute_ahead(name, node)

@@ -259,28 +259,14 @@ def response_coefficients(
 
 
 @njit(**_JIT)
-def motion_sums(real, imag, kx, ky, omega, omega_e, x_m, y_m, t_s, values, rates):
-    """``values[d] = sum_j Re[C_dj e^{i phi_j}]`` and ``rates[d] = sum_j omega_e,j
-    Im[C_dj e^{i phi_j}]`` (rates as d/dt of the encountered phase), ``phi_j = kx_j x +
-    ky_j y - omega_j t``: one pass over the modes, in their order."""
-    for d in range(6):
-        values[d] = 0.0
-        rates[d] = 0.0
-    for j in range(kx.shape[0]):
-        phase = (kx[j] * x_m + ky[j] * y_m) - omega[j] * t_s
-        cos, sin = math.cos(phase), math.sin(phase)
-        for d in range(6):
-            re, im = real[d, j], imag[d, j]
-            values[d] += re * cos - im * sin
-            rates[d] += (re * sin + im * cos) * omega_e[j]
-
-
-@njit(**_JIT)
-def motion_block(real, imag, kx, ky, omega, omega_e, x_m, y_m, t_s, dt_s, values, rates):
-    """:func:`motion_sums` at ``len(values)`` times ``t_s + n dt_s`` of a ship at one
-    velocity, at ``(x_m, y_m)`` at ``t_s``: each mode's phase turns by ``-omega_e dt``
-    per step (its rotation applied as a complex product after one cosine and sine).
-    values, rates : (count, 6), written."""
+def motion_sums(real, imag, kx, ky, omega, omega_e, x_m, y_m, t_s, dt_s, values, rates):
+    """``values[n, d] = sum_j Re[C_dj e^{i phi_j(t_n)}]`` and ``rates[n, d] = sum_j
+    omega_e,j Im[C_dj e^{i phi_j(t_n)}]`` (rates as d/dt of the encountered phase) at
+    ``t_n = t_s + n dt_s``, n < len(values), of a ship at ``(x_m, y_m)`` at ``t_s``:
+    ``phi_j(t_s) = kx_j x + ky_j y - omega_j t_s``, and for a ship at one velocity each
+    later time turns the phase by ``-omega_e,j dt_s`` (a complex product after one
+    cosine and sine). One pass over the modes, in their order. values, rates :
+    (count, 6), written."""
     count = values.shape[0]
     for n in range(count):
         for d in range(6):
@@ -289,8 +275,10 @@ def motion_block(real, imag, kx, ky, omega, omega_e, x_m, y_m, t_s, dt_s, values
     for j in range(kx.shape[0]):
         phase = (kx[j] * x_m + ky[j] * y_m) - omega[j] * t_s
         zr, zi = math.cos(phase), math.sin(phase)
-        step = -omega_e[j] * dt_s
-        rr, ri = math.cos(step), math.sin(step)
+        rr, ri = 1.0, 0.0
+        if count > 1:
+            step = -omega_e[j] * dt_s
+            rr, ri = math.cos(step), math.sin(step)
         we = omega_e[j]
         for n in range(count):
             for d in range(6):

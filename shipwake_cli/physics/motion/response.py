@@ -149,14 +149,8 @@ def response(
 
     position_m : the ship's reference point at ``t_s`` (world x, y, m)
     """
-    from shipwake_cli.physics.motion.kernels import motion_sums  # numba starts on first use
-
-    c = coefficients
-    values, rates = np.empty(6), np.empty(6)
-    x, y = float(position_m[0]), float(position_m[1])
-    args = (c.real, c.imag, c.kx_rad_m, c.ky_rad_m, c.omega_rad_s, c.omega_e_rad_s)
-    motion_sums(*args, x, y, float(t_s), values, rates)
-    return values, rates
+    values, rates = response_block(coefficients, position_m, t_s, 0.0, 1)
+    return values[0], rates[0]
 
 
 def response_block(
@@ -172,13 +166,13 @@ def response_block(
 
     Equal to :func:`response` at each time to rounding (1e-12 of the motion; the phases
     are turned by products instead of each taken by its own cosine and sine)."""
-    from shipwake_cli.physics.motion.kernels import motion_block
+    from shipwake_cli.physics.motion.kernels import motion_sums  # numba starts on first use
 
     c = coefficients
     values, rates = np.empty((count, 6)), np.empty((count, 6))
+    x, y = float(position_m[0]), float(position_m[1])
     args = (c.real, c.imag, c.kx_rad_m, c.ky_rad_m, c.omega_rad_s, c.omega_e_rad_s)
-    motion_block(*args, float(position_m[0]), float(position_m[1]), float(t_s), float(dt_s),
-                 values, rates)  # fmt: skip
+    motion_sums(*args, x, y, float(t_s), float(dt_s), values, rates)
     return values, rates
 
 
