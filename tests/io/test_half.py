@@ -35,3 +35,14 @@ def test_a_nan_stays_a_nan_and_shapes_are_kept():
     np.testing.assert_array_equal(half, grid.astype(np.float16))
     assert np.isnan(to_half(np.array([np.nan, -np.nan], np.float32))).all()
     assert to_half(half) is not None and to_half(half).dtype == np.float16
+
+
+def test_float64_is_rounded_once():
+    # 1 + 2^-11 + 2^-40 lies just above a tie between two halves: numpy rounds it up;
+    # rounded to float32 first it becomes the tie itself and rounds to even (down)
+    value = np.array([1.0 + 2.0**-11 + 2.0**-40])
+    assert to_half(value).view(np.uint16)[0] == value.astype(np.float16).view(np.uint16)[0]
+    assert (
+        to_half(value).view(np.uint16)[0]
+        != value.astype(np.float32).astype(np.float16).view(np.uint16)[0]
+    )
