@@ -34,6 +34,7 @@ import OpenEXR
 
 from shipwake_cli.frame import SURFACE_CHANNELS, Frame
 from shipwake_cli.io.half import to_half
+from shipwake_cli.physics.threads import usable_cores
 
 HEADER_KEYS = (
     "shipwake:origin",
@@ -115,11 +116,11 @@ def _encoder_threads() -> None:
         lib = ctypes.CDLL(OpenEXR.__file__)
     except (OSError, AttributeError, TypeError):
         return
-    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    cores = usable_cores()
     for minor in range(9, 0, -1):  # Imf_3_<minor>: the library's versioned namespace
         setter = getattr(lib, f"_ZN7Imf_3_{minor}20setGlobalThreadCountEi", None)
         if setter is not None:
-            setter(ctypes.c_int(max(int(cores or 1), 1)))
+            setter(ctypes.c_int(cores))
             return
 
 

@@ -21,14 +21,20 @@ _THREADS: ThreadPoolExecutor | None = None
 _THREAD_PREFIX = "shipwake-splat"
 
 
+def usable_cores() -> int:
+    """The cores this process may run on (its CPU affinity where the system has one), >= 1."""
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    return max(int(cores or 1), 1)
+
+
 def in_parallel(fn: Callable[[T], R], items: Sequence[T]) -> list[R]:
     """``[fn(x) for x in items]`` on up to as many threads as this process has cores
     (one after the other when called from one of those threads)."""
     global _THREADS
-    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    cores = usable_cores()
     nested = threading.current_thread().name.startswith(_THREAD_PREFIX)
-    if len(items) < 2 or (cores or 1) < 2 or nested:
+    if len(items) < 2 or cores < 2 or nested:
         return [fn(x) for x in items]
     if _THREADS is None:
-        _THREADS = ThreadPoolExecutor(min(cores or 1, 4), thread_name_prefix=_THREAD_PREFIX)
+        _THREADS = ThreadPoolExecutor(min(cores, 4), thread_name_prefix=_THREAD_PREFIX)
     return list(_THREADS.map(fn, items))

@@ -12,13 +12,13 @@ the result is the same bits however many threads compute the blocks.
 from __future__ import annotations
 
 import math
-import os
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 from numba import njit
 
 from shipwake_cli.physics.constants import G
+from shipwake_cli.physics.threads import usable_cores
 
 _JIT = {"cache": True, "nogil": True, "error_model": "numpy"}
 
@@ -221,8 +221,7 @@ _POOL: ThreadPoolExecutor | None = None
 def _pool() -> ThreadPoolExecutor:
     global _POOL
     if _POOL is None:
-        cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-        _POOL = ThreadPoolExecutor(max(int(cores or 1), 1), thread_name_prefix="shipwake-motion")
+        _POOL = ThreadPoolExecutor(usable_cores(), thread_name_prefix="shipwake-motion")
     return _POOL
 
 
