@@ -232,3 +232,29 @@ def test_a_run_of_only_motion_tables_computes_no_surface(tmp_path: Path):
     _, rows = decode_table((tmp_path / "out" / "motion" / "box.csv").read_bytes())
     assert rows.shape == (24, len(COLUMNS))
     assert check_outdir(tmp_path / "out").ok
+
+
+def test_motions_started_ahead_are_the_motions_asked(tmp_path: Path):
+    """A turning ship's motions started on the motion thread (a frame's look-back, or the
+    frame times after the one asked) are the bits the same stage computes when asked."""
+    data = small_scenario(
+        ships=[
+            {
+                "name": "boat",
+                "type": "speedboat",
+                "track": {"waypoints": [{"t": -5, "x": -60, "y": -20}, {"t": 0, "x": -30, "y": 0},
+                                        {"t": 5, "x": -20, "y": 25}]},  # fmt: skip
+            }
+        ]
+    )
+    scenario = load_scenario(write_scenario(tmp_path / "s.yaml", data))
+    times = [k / 10.0 for k in range(-20, 6)]
+    ahead = FrameComputer(scenario).motion
+    ahead.prefetch("boat", times)
+    asked = FrameComputer(scenario).motion
+    for t in reversed(times):  # the stage asked computes each on the spot (nothing ahead)
+        v, r = asked.at("boat", t)
+        va, ra = ahead.at("boat", t)
+        assert np.any(v != 0.0)
+        np.testing.assert_array_equal(v, va)
+        np.testing.assert_array_equal(r, ra)

@@ -164,6 +164,19 @@ class Track:
         h01, h11 = -2 * u3 + 3 * u2, u3 - u2
         return h00 * p0 + h10 * m0 + h01 * p1 + h11 * m1
 
+    def _between_waypoints(
+        self, flat: np.ndarray, derivative: bool
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The curve (or its derivative) at times (n,) between the first and last waypoints,
+        row by row as :meth:`_hermite` gives it; the rows before and after are left for the
+        caller to fill, and their masks returned (a crest-line table reaches far back)."""
+        before = flat < self.times_s[0]
+        after = flat > self.times_s[-1]
+        out = np.empty((len(flat), 2))
+        inside = ~(before | after)
+        out[inside] = self._hermite(flat[inside], derivative=derivative)
+        return out, before, after
+
     def position_m(self, t_s: np.ndarray | float) -> np.ndarray:
         """World position at times ``t_s``: (..., 2) metres."""
         t = np.asarray(t_s, dtype=np.float64)
@@ -171,9 +184,7 @@ class Track:
         if self._steady:  # one velocity at all times: the line itself, a few operations
             out = self.points_m[0] + self.tangents_mps[0] * (flat - self.times_s[0])[:, None]
             return out.reshape((*t.shape, 2))
-        out = self._hermite(flat, derivative=False)
-        before = flat < self.times_s[0]
-        after = flat > self.times_s[-1]
+        out, before, after = self._between_waypoints(flat, derivative=False)
         lead = 1.0 if self.extend_back else 0.0
         out[before] = (
             self.points_m[0]
@@ -190,9 +201,7 @@ class Track:
         flat = t.reshape(-1)
         if self._steady:
             return np.broadcast_to(self.tangents_mps[0], (*t.shape, 2)).copy()
-        out = self._hermite(flat, derivative=True)
-        before = flat < self.times_s[0]
-        after = flat > self.times_s[-1]
+        out, before, after = self._between_waypoints(flat, derivative=True)
         out[before] = self.tangents_mps[0] if self.extend_back else 0.0
         out[after] = self.tangents_mps[-1]
         return out.reshape((*t.shape, 2))

@@ -176,6 +176,8 @@ class FrameComputer:
             times = [self.scenario.time.time_s(k) for k in range(frame - self.lookback, frame)]
             self.ocean.expect_heights(self.grid, times)
         self._last_frame = frame
+        if self.spray is not None:
+            self.spray.expect(frame)
         surface = self.surface_fields(frame)
         spray = ()
         if self.spray is not None:

@@ -110,18 +110,31 @@ class MotionStage:
                 self._compute_ahead(name, node)
         return found
 
+    def prefetch(self, name: str, times_s: list[float]) -> None:
+        """Start the motions at frame times ``times_s`` of a ship whose track turns or changes
+        speed on a thread, in order (a steady track's come in cheap blocks when asked)."""
+        if name not in self.responses or self.tracks[name].steady:
+            return
+        for t in times_s:
+            self._submit(name, float(t))
+
+    def _submit(self, name: str, t: float) -> None:
+        """Compute the motion at ``t`` on the motion thread unless it is known or under way."""
+        if t in self._values[name] or (name, t) in self._ahead:
+            return
+        if self._pool is None:
+            self._pool = ThreadPoolExecutor(1, thread_name_prefix="shipwake-motion-ahead")
+        self._ahead[(name, t)] = self._pool.submit(
+            self.responses[name].on_track, self.tracks[name], t
+        )
+
     def _compute_ahead(self, name: str, node: int) -> None:
         """Start the motions of the next :data:`AHEAD_NODES` frame times of a ship whose
         track turns or changes speed (a set of coefficients each) on a thread: the
         compiled passes run beside the frame's other work; each is the value
         :meth:`at` would compute, whenever it is computed."""
-        if self._pool is None:
-            self._pool = ThreadPoolExecutor(1, thread_name_prefix="shipwake-motion-ahead")
-        memo, track = self._values[name], self.tracks[name]
         for k in range(1, AHEAD_NODES + 1):
-            t = (node + k) / self.fps
-            if t not in memo and (name, t) not in self._ahead:
-                self._ahead[(name, t)] = self._pool.submit(self.responses[name].on_track, track, t)
+            self._submit(name, (node + k) / self.fps)
 
     def _block(self, name: str, block: int) -> None:
         """The motions at the frame times of ``block`` (:data:`BLOCK_NODES` frames from frame

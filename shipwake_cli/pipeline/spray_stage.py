@@ -87,6 +87,16 @@ class SprayStage:
         self.grid = grid
         self.heights = heights
         self.memo = sp.SprayMemo()
+        self.motion = motion
+
+    def expect(self, frame: int) -> None:
+        """Start, on a thread, the hull motions :meth:`apply` will ask at ``frame``: the whole
+        look-back when the frame before was not computed (nothing else changes)."""
+        if self.motion is None:
+            return
+        for ship in self.ships:
+            times = sp.frame_times_ridden(ship, self.params, self.time, frame, self.memo)
+            self.motion.prefetch(ship.name, times)
 
     def apply(
         self, frame: int, surface: SurfaceFields

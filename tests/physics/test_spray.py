@@ -555,3 +555,29 @@ def test_landing_foam_of_several_ships_is_the_union_of_their_coverages():
     assert both.max() > 0.9
     far = np.abs(grid.mesh_m()[0]) > 40.0  # no splash reaches there: foam as it was
     np.testing.assert_array_equal(both[far], base[far])
+
+
+def test_frame_times_ridden_are_the_motions_a_frame_asks():
+    """The frame times a frame's emission rides are those its hull-motion calls ask:
+    the whole look-back for a frame computed alone, one new interval after the frame before."""
+    asked: list[float] = []
+
+    def motion(t):
+        t = np.asarray(t, dtype=np.float64)
+        asked.extend(np.unique(np.floor(t * FPS)).tolist())
+        return np.zeros((len(t), 6)), np.zeros((len(t), 6))
+
+    level = destroyer()
+    ship = sp.SprayShip("destroyer", 0, level.track, L, B, T, motion)
+    memo = sp.SprayMemo()
+    for frame in (30, 31):
+        times = sp.frame_times_ridden(ship, LIGHT, CLOCK, frame, memo)
+        asked.clear()
+        sp.spray_at_frame(ship, LIGHT, 5, CLOCK, frame, flat, memo)
+        nodes = {round(t * FPS) for t in times}
+        assert {int(n) for n in asked} <= nodes  # each birth's interval starts at a node
+        assert all(n + 1 in nodes for n in asked)  # and ends at one
+        assert len(nodes) == (len(set(asked)) + 1 if asked else 0)
+    lookback = sp.frame_times_ridden(ship, LIGHT, CLOCK, 40, sp.SprayMemo())
+    assert len(lookback) >= (LIGHT.lifetime_s + LIGHT.foam_fade_s) * FPS
+    assert len(sp.frame_times_ridden(ship, LIGHT, CLOCK, 32, memo)) <= 3

@@ -265,33 +265,42 @@ def _intervals(f: _Frame, lo: np.ndarray, hi: np.ndarray, bounds: tuple) -> dict
     n0 = f.culled[key]
     if len(n0) == 0:
         return {}
-    # the lines of those pairs, (line, bin, edge) by broadcasting: what depends on the
-    # line alone or on theta alone is computed once per line or per theta
+    # the lines of those pairs at the bins' edges, (line, edge) by broadcasting: what depends
+    # on the line alone or on theta alone is computed once per line or per theta; a bin's
+    # values are those at its two edges, and pairs are tested against the box first
+    edges = np.unique(np.concatenate([lo, hi]))
+    at_lo, at_hi = np.searchsorted(edges, lo), np.searchsorted(edges, hi)
     used = np.unique(np.concatenate([n0, n0 + 1]))
-    theta = np.stack([lo, hi], axis=1)[None, :, :]
-    px, py, _ = _points(f, used[:, None, None], theta)
-    amp, _ = _crest_amplitude_m(f, used[:, None, None], theta)
-    amp = np.broadcast_to(amp, px.shape)
+    px, py, _ = _points(f, used[:, None], edges[None, :])
     a = np.searchsorted(used, n0)
     b = a + 1
-    ray = np.hypot(px[b] - px[a], py[b] - py[a]).max(axis=2)
-    crest = np.maximum(
-        np.hypot(px[a, :, 1] - px[a, :, 0], py[a, :, 1] - py[a, :, 0]),
-        np.hypot(px[b, :, 1] - px[b, :, 0], py[b, :, 1] - py[b, :, 0]),
-    )
-    live = (np.maximum(amp[a], amp[b]).max(axis=2) > 0.0) & (ray > 0.0)
+    chord = np.hypot(px[:, at_hi] - px[:, at_lo], py[:, at_hi] - py[:, at_lo])
+    crest = np.maximum(chord[a], chord[b])
     u = np.minimum(lines.speed_mps[n0], lines.speed_mps[n0 + 1])[:, None]
     far = np.maximum(np.abs(lo), np.abs(hi))[None, :]
     local = kg.transverse_wavelength_m(u) * np.cos(far) ** 2
     spacing = _snapped_spacing_m(local / f.params.samples_per_wavelength, f.cell_m)
+    margin = 6.0 * spacing + 0.1 * crest
+    live = np.ones(margin.shape, bool)
+    xmin, xmax, ymin, ymax = bounds
+    for p, low, high in ((px, xmin, xmax), (py, ymin, ymax)):
+        top = np.maximum(p[:, at_lo], p[:, at_hi])
+        bottom = np.minimum(p[:, at_lo], p[:, at_hi])
+        live &= np.maximum(top[a], top[b]) + margin >= low
+        live &= np.minimum(bottom[a], bottom[b]) - margin <= high
+    near = np.flatnonzero(live.any(axis=1))
+    if len(near) == 0:
+        return {}
+    n0, a, b, live = n0[near], a[near], b[near], live[near]
+    spacing, crest = spacing[near], crest[near]
+    ray_edge = np.hypot(px[b] - px[a], py[b] - py[a])
+    ray = np.maximum(ray_edge[:, at_lo], ray_edge[:, at_hi])
+    amp, _ = _crest_amplitude_m(f, used[:, None], edges[None, :])
+    amp = np.broadcast_to(amp, px.shape)
+    peak = np.maximum(amp[:, at_lo], amp[:, at_hi])
+    live &= (np.maximum(peak[a], peak[b]) > 0.0) & (ray > 0.0)
     nr = np.clip(np.ceil(ray / spacing), 1, _MAX_PER_SIDE).astype(np.int64)
     nc = np.clip(np.ceil(crest / spacing), 1, _MAX_PER_SIDE).astype(np.int64)
-    margin = 6.0 * spacing + 0.1 * crest
-    xs = np.concatenate([px[a], px[b]], axis=2)
-    ys = np.concatenate([py[a], py[b]], axis=2)
-    xmin, xmax, ymin, ymax = bounds
-    live &= (xs.max(axis=2) + margin >= xmin) & (xs.min(axis=2) - margin <= xmax)
-    live &= (ys.max(axis=2) + margin >= ymin) & (ys.min(axis=2) - margin <= ymax)
     i, k = np.nonzero(live)
     return {"line": n0[i], "lo": lo[k], "hi": hi[k], "nr": nr[i, k], "nc": nc[i, k]}
 

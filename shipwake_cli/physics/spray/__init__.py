@@ -27,6 +27,7 @@ from shipwake_cli.physics.spray.particles import (
     SprayMemo,
     ballistic_state,
     fly,
+    frame_times_ridden,
     landing_foam,
     spray_at_frame,
 )
@@ -47,6 +48,7 @@ __all__ = [
     "emit",
     "emit_block",
     "fly",
+    "frame_times_ridden",
     "landing_foam",
     "make_ids",
     "spray_at_frame",

@@ -17,7 +17,7 @@ Steps are computed a frame interval (``substeps`` steps) at a time
 
 from __future__ import annotations
 
-from collections.abc import MutableMapping
+from collections.abc import Mapping, MutableMapping
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -375,6 +375,23 @@ def _emit_steps(
     )
 
 
+def _blocks_wanted(fps: float, t_lo_s: float, t_hi_s: float) -> range:
+    """The frame intervals whose droplets :func:`emit` reads for births in ``(t_lo_s, t_hi_s]``."""
+    return range(int(np.floor(t_lo_s * fps)) - 1, int(np.floor(t_hi_s * fps)) + 2)
+
+
+def blocks_to_emit(
+    fps: float, t_lo_s: float, t_hi_s: float, blocks: Mapping[int, Births] | None = None
+) -> list[int]:
+    """The frame intervals :func:`emit` computes for ``(t_lo_s, t_hi_s]``: those not in ``blocks``.
+
+    Interval ``b`` covers ``[b / fps, (b + 1) / fps)``, so its emitters ride the hull
+    motion at frame times ``b / fps`` and ``(b + 1) / fps``.
+    """
+    have = blocks if blocks is not None else {}
+    return [b for b in _blocks_wanted(fps, t_lo_s, t_hi_s) if b not in have]
+
+
 def emit(
     ship: SprayShip,
     params: SprayParams,
@@ -389,9 +406,9 @@ def emit(
     blocks : optional store of :func:`emit_block` results by block number, read
         and filled here (a cache: the result is the same with or without it)
     """
-    wanted = range(int(np.floor(t_lo_s * fps)) - 1, int(np.floor(t_hi_s * fps)) + 2)
+    wanted = _blocks_wanted(fps, t_lo_s, t_hi_s)
     store: MutableMapping[int, Births] = blocks if blocks is not None else {}
-    missing = [b for b in wanted if b not in store]
+    missing = blocks_to_emit(fps, t_lo_s, t_hi_s, store)
     if missing:
         store.update(emit_blocks(ship, params, seed, fps, missing))
     both = Births.concat([store[b] for b in wanted])

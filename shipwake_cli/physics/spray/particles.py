@@ -55,6 +55,7 @@ from shipwake_cli.physics.spray.emission import (
     Births,
     SprayParams,
     SprayShip,
+    blocks_to_emit,
     emit,
 )
 from shipwake_cli.physics.spray.foam import Landings
@@ -262,6 +263,19 @@ class SprayMemo:
 
 def _horizon_s(params: SprayParams) -> float:
     return params.lifetime_s + params.foam_fade_s
+
+
+def frame_times_ridden(
+    ship: SprayShip, params: SprayParams, clock: FrameClock, frame: int, memo: SprayMemo | None
+) -> list[float]:
+    """The frame times whose hull motion :func:`spray_at_frame` asks for ``ship`` at ``frame``:
+    the ends of the frame intervals it has still to emit (none kept in ``memo``)."""
+    fps = float(clock.fps)
+    t_f = (frame - clock.start_frame) / fps
+    kept = memo.blocks.get(ship.index) if memo is not None else None
+    blocks = blocks_to_emit(fps, t_f - _horizon_s(params), t_f, kept)
+    nodes = sorted({n for b in blocks for n in (b, b + 1)})
+    return [n / fps for n in nodes]
 
 
 def spray_at_frame(
