@@ -234,6 +234,9 @@ def test_a_run_of_only_motion_tables_computes_no_surface(tmp_path: Path):
     assert check_outdir(tmp_path / "out").ok
 
 
+TURN = [{"t": -5, "x": -60, "y": -20}, {"t": 0, "x": -30, "y": 0}, {"t": 5, "x": -20, "y": 25}]
+
+
 def test_motions_started_ahead_are_the_motions_asked(tmp_path: Path):
     """A turning ship's motions started on the motion thread (a frame's look-back, or the
     frame times after the one asked) are the bits the same stage computes when asked."""
@@ -242,8 +245,7 @@ def test_motions_started_ahead_are_the_motions_asked(tmp_path: Path):
             {
                 "name": "boat",
                 "type": "speedboat",
-                "track": {"waypoints": [{"t": -5, "x": -60, "y": -20}, {"t": 0, "x": -30, "y": 0},
-                                        {"t": 5, "x": -20, "y": 25}]},  # fmt: skip
+                "track": {"waypoints": TURN},
             }
         ]
     )
