@@ -96,6 +96,13 @@ def closed_form(k, omega, cb, sb, we, hydro, depth_m):
     beta (wave direction minus heading); hydro : :func:`hydro_vector`;
     depth_m : NaN for deep water. Returns (surge, sway, heave, roll, pitch, yaw).
     """
+    return _closed_form(k, omega, cb, sb, we, hydro, _draught_mean(k, hydro[2], depth_m))
+
+
+@njit(**_JIT, inline="always")
+def _closed_form(k, omega, cb, sb, we, hydro, mean):
+    """:func:`closed_form` given the wave's :func:`_draught_mean` under the hull, ``mean``
+    (the same for every heading and speed)."""
     length, beam, draft, block = hydro[0], hydro[1], hydro[2], hydro[3]
     omega_roll, zeta = hydro[4], hydro[5]
     qx, qy = k * cb, k * sb
@@ -114,7 +121,7 @@ def closed_form(k, omega, cb, sb, we, hydro, depth_m):
     roll = complex(di * f, dr * f)  # i slope / (1 - r^2 - 2 i zeta r)
     surge = sway = yaw = 0j
     if hydro[6] != 0.0:
-        chi = _draught_mean(k, draft, depth_m) * across
+        chi = mean * across
         surge = complex(0.0, cb * chi * along)
         sway = complex(0.0, sb * chi * along)
         yaw = complex(-qx * sb * chi * along_slope, 0.0)
@@ -130,8 +137,17 @@ def transfer_into(k, omega, beta, we, hydro, depth_m, out):
             out[m, j] = h[m]
 
 
+@njit(**_JIT)
+def draught_means(k, draft_m, depth_m):
+    """:func:`_draught_mean` of every wavenumber ``k`` (n,) under a hull of draught ``draft_m``."""
+    out = np.empty(k.shape[0])
+    for j in range(k.shape[0]):
+        out[j] = _draught_mean(k[j], draft_m, depth_m)
+    return out
+
+
 @njit(**_JIT, inline="always")
-def _coefficient(j, kx, ky, k, omega, amp, c, s, speed, hydro, depth_m):
+def _coefficient(j, kx, ky, k, omega, amp, c, s, speed, hydro, mean):
     """``C_mj = H_m A_j`` of mode j for the heading (cos c, sin s) and speed, and omega_e.
 
     A wave the ship overtakes (``omega_e < 0``) is asked at ``|omega_e|`` for
@@ -144,9 +160,9 @@ def _coefficient(j, kx, ky, k, omega, amp, c, s, speed, hydro, depth_m):
     omega_e = omega[j] - speed * (kx[j] * c + ky[j] * s)
     behind = omega_e < 0.0
     if behind:
-        h = closed_form(kj, omega[j], -cb, -sb, -omega_e, hydro, depth_m)
+        h = _closed_form(kj, omega[j], -cb, -sb, -omega_e, hydro, mean[j])
     else:
-        h = closed_form(kj, omega[j], cb, sb, omega_e, hydro, depth_m)
+        h = _closed_form(kj, omega[j], cb, sb, omega_e, hydro, mean[j])
     a = amp[j]
     if behind:
         return (
@@ -161,15 +177,13 @@ def _coefficient(j, kx, ky, k, omega, amp, c, s, speed, hydro, depth_m):
 
 
 @njit(**_JIT)
-def _coefficients(
-    lo, hi, kx, ky, k, omega, amp, c, s, speed, hydro, depth_m, coef, omega_e, totals
-):
+def _coefficients(lo, hi, kx, ky, k, omega, amp, c, s, speed, hydro, mean, coef, omega_e, totals):
     """``coef[j] = C_:j`` and ``omega_e[j]`` over modes lo..hi, the sums of ``|C|^2`` into
     ``totals`` (6,)."""
     for m in range(6):
         totals[m] = 0.0
     for j in range(lo, hi):
-        cj, we = _coefficient(j, kx, ky, k, omega, amp, c, s, speed, hydro, depth_m)
+        cj, we = _coefficient(j, kx, ky, k, omega, amp, c, s, speed, hydro, mean)
         omega_e[j] = we
         for m in range(6):
             coef[j, m] = cj[m]
@@ -210,6 +224,14 @@ class ModeArrays:
         self.omega = np.ascontiguousarray(modes.omega_rad_s, dtype=np.float64)
         self.amplitude = np.ascontiguousarray(modes.amplitude_m, dtype=np.complex128)
         self.depth_m = math.nan if modes.depth_m is None else float(modes.depth_m)
+        self._means: dict[float, np.ndarray] = {}
+
+    def draught_means(self, draft_m: float) -> np.ndarray:
+        """Every mode's horizontal particle displacement averaged over a draught (kept)."""
+        found = self._means.get(draft_m)
+        if found is None:
+            found = self._means[draft_m] = draught_means(self.k, draft_m, self.depth_m)
+        return found
 
     def __len__(self) -> int:
         return int(self.k.shape[0])
@@ -241,7 +263,7 @@ def response_coefficients(
     n = len(arrays)
     c, s = math.cos(heading_rad), math.sin(heading_rad)
     args = (arrays.kx, arrays.ky, arrays.k, arrays.omega, arrays.amplitude, c, s)
-    rest = (float(speed_mps), hydro, arrays.depth_m)
+    rest = (float(speed_mps), hydro, arrays.draught_means(float(hydro[2])))
     coef, omega_e = np.empty((n, 6), np.complex128), np.empty(n)
     blocks = [(lo, min(n, lo + BLOCK)) for lo in range(0, n, BLOCK)]
     totals = np.zeros((len(blocks), 6))
