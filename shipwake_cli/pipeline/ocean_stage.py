@@ -32,6 +32,7 @@ from shipwake_cli.physics.ocean import (
     swell_height_at,
     swell_modes,
 )
+from shipwake_cli.physics.threads import usable_cores
 from shipwake_cli.scenario.model import OceanSpec
 
 
@@ -70,14 +71,16 @@ def ocean_swell(spec: OceanSpec) -> WaveModes:
 
 
 _AHEAD = 6
-"""Height transforms computed ahead of the spray's look-back on a background thread."""
+"""Height transforms computed ahead of the spray's look-back on background threads."""
 _PREFETCH: ThreadPoolExecutor | None = None
 
 
 def _prefetcher() -> ThreadPoolExecutor:
+    """A thread per core: a frame computed alone waits for its look-back's transforms, one
+    single-threaded transform per thread (a transform's bits do not depend on its threads)."""
     global _PREFETCH
     if _PREFETCH is None:
-        _PREFETCH = ThreadPoolExecutor(1, thread_name_prefix="shipwake-ocean")
+        _PREFETCH = ThreadPoolExecutor(usable_cores(), thread_name_prefix="shipwake-ocean")
     return _PREFETCH
 
 

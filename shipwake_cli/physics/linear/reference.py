@@ -27,7 +27,6 @@ and single integrals the model (:mod:`linear`) is checked against.
 from __future__ import annotations
 
 import numpy as np
-import scipy.optimize
 import scipy.special
 
 from shipwake_cli.physics.constants import G
@@ -135,6 +134,8 @@ def finite_depth_wedge_deg(depth_froude: float) -> float:
     F_h -> 1); for F_h > 1, asin(1/F_h).
     """
     f2 = depth_froude**2
+    import scipy.optimize  # a reference solution: not imported by a run
+
     theta_min = np.arccos(min(1.0, 1.0 / depth_froude)) if depth_froude > 1 else 0.0
 
     def ray_angle(theta: float) -> float:

@@ -56,12 +56,15 @@ class FrameLattice:
     def build(
         cls, lattice: Grid, splats: Sequence[Callable[[SplatAccumulator], None]], clip: bool = False
     ) -> FrameLattice:
-        """Each layer's samples (``splat(acc)`` deposits them) splatted on ``lattice``."""
-        parts = []
-        for splat in splats:
+        """Each layer's samples (``splat(acc)`` deposits them) splatted on ``lattice``, the
+        layers on threads side by side (each into its own accumulator: the same bits)."""
+
+        def one(splat: Callable[[SplatAccumulator], None]) -> np.ndarray:
             acc = SplatAccumulator(lattice)
             splat(acc)
-            parts.append(acc.coefficients())
+            return acc.coefficients()
+
+        parts = in_parallel(one, list(splats))
         coeff = np.ascontiguousarray(np.concatenate(parts, axis=0).transpose(1, 2, 0))
         return cls(lattice, coeff, _kernels().activity(coeff, len(parts)), len(parts), clip)
 
