@@ -205,6 +205,22 @@ def ocean_stage_arrays(
     The same values as ``to_stage(surface_points_world(...))`` and
     ``to_stage(vertex_normals_world(...))``, without the (ny, nx, 3) float64 temporaries.
     """
+    if up_axis not in UP_AXES:
+        raise ValueError(f"up_axis must be one of {UP_AXES}, got {up_axis!r}")
+    from shipwake_cli.io.usd_geometry_kernels import mesh_arrays  # numba starts on first use
+
+    n = grid.shape[0] * grid.shape[1]
+    points, normals = np.empty((n, 3), np.float32), np.empty((n, 3), np.float32)
+    fields = (np.ascontiguousarray(getattr(surface, k)) for k in ("dx", "dy", "height"))
+    mesh_arrays(grid.x_m(), grid.y_m(), *fields, up_axis == "Y", points, normals)
+    return points, normals
+
+
+def ocean_stage_arrays_numpy(
+    grid: Grid, surface: SurfaceFields, up_axis: str
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`ocean_stage_arrays` by numpy operations on whole arrays: its definition (the
+    tests compare the compiled pass with it)."""
     x, y, z = _surface_components(grid, surface)
     points = _stage_vectors((x, y, z), up_axis)
     normals = [c.astype(np.float32) for c in _normal_components(x, y, z)]
