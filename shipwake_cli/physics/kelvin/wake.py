@@ -295,10 +295,12 @@ def _intervals(f: _Frame, lo: np.ndarray, hi: np.ndarray, bounds: tuple) -> dict
     spacing, crest = spacing[near], crest[near]
     ray_edge = np.hypot(px[b] - px[a], py[b] - py[a])
     ray = np.maximum(ray_edge[:, at_lo], ray_edge[:, at_hi])
-    amp, _ = _crest_amplitude_m(f, used[:, None], edges[None, :])
-    amp = np.broadcast_to(amp, px.shape)
+    kept = np.unique(np.concatenate([a, b]))  # the lines of the pairs near the box
+    amp, _ = _crest_amplitude_m(f, used[kept][:, None], edges[None, :])
+    amp = np.broadcast_to(amp, (len(kept), len(edges)))
     peak = np.maximum(amp[:, at_lo], amp[:, at_hi])
-    live &= (np.maximum(peak[a], peak[b]) > 0.0) & (ray > 0.0)
+    ka, kb = np.searchsorted(kept, a), np.searchsorted(kept, b)
+    live &= (np.maximum(peak[ka], peak[kb]) > 0.0) & (ray > 0.0)
     nr = np.clip(np.ceil(ray / spacing), 1, _MAX_PER_SIDE).astype(np.int64)
     nc = np.clip(np.ceil(crest / spacing), 1, _MAX_PER_SIDE).astype(np.int64)
     i, k = np.nonzero(live)
