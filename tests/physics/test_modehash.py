@@ -46,3 +46,15 @@ def test_a_mode_gets_its_numbers_whatever_else_is_drawn():
     one = modehash.mode_gaussians(3, np.array([5]), np.array([-2]))
     index = (-2 + 8, 5 + 8)
     assert full[0][index] == one[0][0] and full[1][index] == one[1][0]
+
+
+@pytest.mark.parametrize("seed", [0, 11, 2**63 + 5, 2**64 - 3])
+def test_compiled_gaussians_are_the_numpy_bits(seed):
+    mx, my = np.meshgrid(np.arange(-300, 301), np.arange(-200, 201))
+    far = np.array([-(2**40), -1, 0, 1, 2**33, 2**62])
+    for a, b in ((mx, my), (far[:, None], far[None, ::-1])):
+        got = modehash.mode_gaussians(seed, a, b)
+        want = modehash.mode_gaussians_numpy(seed, a, b)
+        for g, w in zip(got, want, strict=True):
+            assert g.shape == w.shape
+            np.testing.assert_array_equal(g.view(np.uint64), w.view(np.uint64))

@@ -110,8 +110,27 @@ def portable_sincos_2pi(u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def mode_gaussians(seed: int, mx: np.ndarray, my: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Two independent standard normal float64 arrays, one pair per mode (mx, my).
 
-    The pair depends only on ``(seed, mx, my)`` and is bit-identical everywhere.
+    The pair depends only on ``(seed, mx, my)`` and is bit-identical everywhere:
+    :func:`mode_gaussians_numpy`'s operations, compiled
+    (:mod:`~shipwake_cli.physics.ocean.modehash_kernels`; 0.5 s -> 0.03 s for a 1024^2 tile).
     """
+    from shipwake_cli.physics.ocean.modehash_kernels import gaussians  # numba starts on use
+
+    seed_key = splitmix64(np.array([int(seed) % 2**64], dtype=np.uint64))[0]
+    mx64, my64 = np.broadcast_arrays(_as_u64(mx), _as_u64(my))
+    shape = mx64.shape
+    flat = [np.ascontiguousarray(a).reshape(-1) for a in (mx64, my64)]
+    out_r, out_i = np.empty(flat[0].shape[0]), np.empty(flat[0].shape[0])
+    consts = np.array([_SQRT_HALF, _LN2, _HALF_PI, 1.0 / 2.0**53])
+    coeffs = (np.array(c) for c in (_ATANH_COEFFS, _SIN_COEFFS, _COS_COEFFS))
+    gaussians(seed_key, *flat, _STREAM2, consts, *coeffs, out_r, out_i)
+    return out_r.reshape(shape), out_i.reshape(shape)
+
+
+def mode_gaussians_numpy(
+    seed: int, mx: np.ndarray, my: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`mode_gaussians` in numpy operations on whole arrays: its definition."""
     key = mode_keys(seed, mx, my)
     u1 = _unit_interval(splitmix64(key))
     u2 = _unit_interval(splitmix64(key ^ _STREAM2))
