@@ -23,22 +23,26 @@ _WORLD_TO_Y_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
 """Rows map world (x, y, z) to Y-up stage (x, z, -y)."""
 
 
+def _check_up_axis(up_axis: str) -> None:
+    """Refuse an up axis that is not one of :data:`UP_AXES`."""
+    if up_axis not in UP_AXES:
+        raise ValueError(f"up_axis must be one of {UP_AXES}, got {up_axis!r}")
+
+
 def world_to_stage_matrix(up_axis: str) -> np.ndarray:
     """(3, 3) rotation taking world vectors to stage vectors."""
     if up_axis == "Y":
         return _WORLD_TO_Y_UP.copy()
-    if up_axis == "Z":
-        return np.eye(3)
-    raise ValueError(f"up_axis must be one of {UP_AXES}, got {up_axis!r}")
+    _check_up_axis(up_axis)
+    return np.eye(3)
 
 
 def to_stage(vectors: np.ndarray, up_axis: str) -> np.ndarray:
     """World points or vectors (..., 3) in stage axes, float32 (..., 3)."""
     v = np.asarray(vectors, dtype=np.float32)
+    _check_up_axis(up_axis)
     if up_axis == "Z":
         return np.ascontiguousarray(v)
-    if up_axis != "Y":
-        raise ValueError(f"up_axis must be one of {UP_AXES}, got {up_axis!r}")
     out = np.empty(v.shape, np.float32)
     out[..., 0] = v[..., 0]
     out[..., 1] = v[..., 2]
@@ -66,8 +70,7 @@ def attitude_quat(
     the same quaternion with its axis turned by M, (i, j, k) -> (i, k, -j).
     With pitch and roll zero this is :func:`heading_quat` of ``yaw_rad``.
     """
-    if up_axis not in UP_AXES:
-        raise ValueError(f"up_axis must be one of {UP_AXES}, got {up_axis!r}")
+    _check_up_axis(up_axis)
     w, x, y, z = attitude_quaternion(yaw_rad, pitch_rad, roll_rad)
     return (w, x, z, 0.0 - y) if up_axis == "Y" else (w, x, y, z)
 
@@ -184,8 +187,7 @@ def _stage_vectors(
 ) -> np.ndarray:
     """(n, 3) float32 stage vectors from world x, y, z component arrays (any equal shapes)."""
     x, y, z = components
-    if up_axis not in UP_AXES:
-        raise ValueError(f"up_axis must be one of {UP_AXES}, got {up_axis!r}")
+    _check_up_axis(up_axis)
     out = np.empty((x.size, 3), np.float32)
     out[:, 0] = x.reshape(-1)
     if up_axis == "Z":
@@ -202,11 +204,11 @@ def ocean_stage_arrays(
 ) -> tuple[np.ndarray, np.ndarray]:
     """The ocean mesh's points and vertex normals in stage axes: two (ny * nx, 3) float32.
 
-    The same values as ``to_stage(surface_points_world(...))`` and
-    ``to_stage(vertex_normals_world(...))``, without the (ny, nx, 3) float64 temporaries.
+    The bits of :func:`ocean_stage_arrays_numpy` (the same values as
+    ``to_stage(surface_points_world(...))`` and ``to_stage(vertex_normals_world(...))``),
+    in one compiled pass without its whole-grid float64 temporaries.
     """
-    if up_axis not in UP_AXES:
-        raise ValueError(f"up_axis must be one of {UP_AXES}, got {up_axis!r}")
+    _check_up_axis(up_axis)
     from shipwake_cli.io.usd_geometry_kernels import mesh_arrays  # numba starts on first use
 
     n = grid.shape[0] * grid.shape[1]

@@ -51,10 +51,16 @@ def _as_u64(values: np.ndarray | int) -> np.ndarray:
     return np.atleast_1d(np.asarray(values, dtype=np.int64)).view(np.uint64)
 
 
-def mode_keys(seed: int, mx: np.ndarray, my: np.ndarray) -> np.ndarray:
-    """64-bit key of each mode ``(mx, my)`` under ``seed``: uint64, broadcast shape."""
+def _key_inputs(seed: int, mx: np.ndarray, my: np.ndarray) -> tuple[np.ndarray, ...]:
+    """``mix(seed)`` (1,) and the indices as uint64 words, broadcast together."""
     seed_key = splitmix64(np.array([int(seed) % 2**64], dtype=np.uint64))
     mx64, my64 = np.broadcast_arrays(_as_u64(mx), _as_u64(my))
+    return seed_key, mx64, my64
+
+
+def mode_keys(seed: int, mx: np.ndarray, my: np.ndarray) -> np.ndarray:
+    """64-bit key of each mode ``(mx, my)`` under ``seed``: uint64, broadcast shape."""
+    seed_key, mx64, my64 = _key_inputs(seed, mx, my)
     return splitmix64(splitmix64(seed_key ^ mx64) ^ my64)
 
 
@@ -116,14 +122,13 @@ def mode_gaussians(seed: int, mx: np.ndarray, my: np.ndarray) -> tuple[np.ndarra
     """
     from shipwake_cli.physics.ocean.modehash_kernels import gaussians  # numba starts on use
 
-    seed_key = splitmix64(np.array([int(seed) % 2**64], dtype=np.uint64))[0]
-    mx64, my64 = np.broadcast_arrays(_as_u64(mx), _as_u64(my))
+    seed_key, mx64, my64 = _key_inputs(seed, mx, my)
     shape = mx64.shape
     flat = [np.ascontiguousarray(a).reshape(-1) for a in (mx64, my64)]
     out_r, out_i = np.empty(flat[0].shape[0]), np.empty(flat[0].shape[0])
     consts = np.array([_SQRT_HALF, _LN2, _HALF_PI, 1.0 / 2.0**53])
     coeffs = (np.array(c) for c in (_ATANH_COEFFS, _SIN_COEFFS, _COS_COEFFS))
-    gaussians(seed_key, *flat, _STREAM2, consts, *coeffs, out_r, out_i)
+    gaussians(seed_key[0], *flat, _STREAM2, consts, *coeffs, out_r, out_i)
     return out_r.reshape(shape), out_i.reshape(shape)
 
 

@@ -265,15 +265,21 @@ def _horizon_s(params: SprayParams) -> float:
     return params.lifetime_s + params.foam_fade_s
 
 
+def _births_window(params: SprayParams, clock: FrameClock, frame: int) -> tuple[float, float]:
+    """(t_lo, t_f): the droplets a frame holds or has landed are born in ``(t_lo, t_f]``."""
+    t_f = (frame - clock.start_frame) / float(clock.fps)
+    return t_f - _horizon_s(params), t_f
+
+
 def frame_times_ridden(
     ship: SprayShip, params: SprayParams, clock: FrameClock, frame: int, memo: SprayMemo | None
 ) -> list[float]:
     """The frame times whose hull motion :func:`spray_at_frame` asks for ``ship`` at ``frame``:
     the ends of the frame intervals it has still to emit (none kept in ``memo``)."""
     fps = float(clock.fps)
-    t_f = (frame - clock.start_frame) / fps
+    t_lo, t_f = _births_window(params, clock, frame)
     kept = memo.blocks.get(ship.index) if memo is not None else None
-    blocks = blocks_to_emit(fps, t_f - _horizon_s(params), t_f, kept)
+    blocks = blocks_to_emit(fps, t_lo, t_f, kept)
     nodes = sorted({n for b in blocks for n in (b, b + 1)})
     return [n / fps for n in nodes]
 
@@ -290,8 +296,7 @@ def spray_at_frame(
     """The live droplets of ``ship`` at ``frame`` (sorted by id), and its landings of the
     last ``foam_fade_s`` seconds."""
     fps = float(clock.fps)
-    t_f = (frame - clock.start_frame) / fps
-    t_lo = t_f - _horizon_s(params)
+    t_lo, t_f = _births_window(params, clock, frame)
     blocks = memo.blocks.setdefault(ship.index, {}) if memo is not None else None
     births = emit(ship, params, seed, fps, t_lo, t_f, blocks)
     resume = memo.flights.get(ship.index) if memo is not None else None
