@@ -22,7 +22,7 @@ SCENARIO = """\
 version: 1
 seed: 5
 time: {{fps: 24, frames: 40, start_frame: 1}}
-domain: {{size: [300.0, 200.0], cell: 2.0}}
+domain: {{size: [300.0, 200.0], cell: {cell}}}
 ocean: {{spectrum: pierson-moskowitz, wind_speed: 8.0, tile_size: 200.0, tile_cells: 64{swell}}}
 ships:
   - name: destroyer
@@ -43,9 +43,9 @@ spray: {{bow_rate: 4.0, side_rate: 2.0, stern_rate: 2.0}}
 SWELL = ", swell: [{amplitude: 0.7, period: 9.0, direction: 150.0, phase: 40.0}]"
 
 
-def scenario(tmp_path: Path, kelvin: str = "", swell: str = ""):
+def scenario(tmp_path: Path, kelvin: str = "", swell: str = "", cell: float = 2.0):
     path = tmp_path / "s.yaml"
-    path.write_text(SCENARIO.format(kelvin=kelvin, swell=swell))
+    path.write_text(SCENARIO.format(kelvin=kelvin, swell=swell, cell=cell))
     return load_scenario(path)
 
 
@@ -56,12 +56,20 @@ def test_chunks_split_contiguous_and_even():
 
 
 @pytest.mark.parametrize(
-    ("kelvin", "swell"),
-    [("", ""), ("theta_mapping: paper, drift: [0.3, -0.2]", ""), ("", SWELL)],
-    ids=["exact", "paper", "swell"],
+    ("kelvin", "swell", "cell"),
+    [
+        ("", "", 2.0),
+        ("", "", 3.125),
+        ("theta_mapping: paper, drift: [0.3, -0.2]", "", 2.0),
+        ("", SWELL, 2.0),
+    ],
+    ids=["exact", "tile-cell", "paper", "swell"],
 )
-def test_cells_alone_have_the_grid_bits(tmp_path, kelvin, swell):
-    comp = FrameComputer(scenario(tmp_path, kelvin, swell))
+def test_cells_alone_have_the_grid_bits(tmp_path, kelvin, swell, cell):
+    """Cells read from a look-back time's column pass and the rows they need, and from the
+    height a frame's own fields kept (tile-cell: the grid's cells are the tile's nodes)."""
+    comp = FrameComputer(scenario(tmp_path, kelvin, swell, cell))
+    assert comp.ocean.keeps_frame_heights
     rng = np.random.default_rng(1)
     ny, nx = comp.grid.shape
     for frame in (-30, 1, 17):
@@ -69,8 +77,12 @@ def test_cells_alone_have_the_grid_bits(tmp_path, kelvin, swell):
         rows, cols = rng.integers(0, ny, 500), rng.integers(0, nx, 500)
         rows[:50], cols[:50] = ny - 1, nx - 1  # the edges too
         ocean = comp.ocean.height_on_grid(comp.grid, t)
-        cells = comp.ocean.height_at_cells(comp.grid, t, rows, cols)
-        np.testing.assert_array_equal(cells.view(np.uint32), ocean[rows, cols].view(np.uint32))
+        if frame > 0:  # a frame's own fields first: its height is kept and read
+            np.testing.assert_array_equal(comp.ocean.on_grid(comp.grid, t).height_m, ocean)
+        cells = comp.ocean.height_at_cells(comp.grid, t, rows[:100], cols[:100])
+        more = comp.ocean.height_at_cells(comp.grid, t, rows, cols)  # rows added on demand
+        np.testing.assert_array_equal(cells, more[:100])
+        np.testing.assert_array_equal(more.view(np.uint32), ocean[rows, cols].view(np.uint32))
         waves = comp.wake.waves_m(comp.grid, t)
         cells = comp.wake.waves_at_cells_m(comp.grid, t, rows, cols)
         np.testing.assert_array_equal(cells.view(np.uint32), waves[rows, cols].view(np.uint32))

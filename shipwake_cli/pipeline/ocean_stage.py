@@ -15,6 +15,7 @@ import numpy as np
 from shipwake_cli.frame import OceanTileFields
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics.ocean import (
+    HeightRows,
     OceanFields,
     OceanParams,
     OceanTile,
@@ -24,13 +25,15 @@ from shipwake_cli.physics.ocean import (
     WaveModes,
     grid_nodes,
     grid_wavenumber_cut,
+    ocean_from_stack,
     ocean_height_on_grid,
-    ocean_on_grid,
     sample_periodic_at,
     sea_height_on_grid,
     sea_on_grid,
     swell_height_at,
     swell_modes,
+    tap_rows,
+    tile_surface_stack,
 )
 from shipwake_cli.physics.threads import usable_cores
 from shipwake_cli.scenario.model import OceanSpec
@@ -99,14 +102,17 @@ class OceanStage:
         self.swell = ocean_swell(spec)
         self.fft_workers = fft_workers
         self._spectrum: tuple[float, np.ndarray] | None = None
-        self._heights: OrderedDict[tuple, np.ndarray] = OrderedDict()
+        self._heights: OrderedDict[tuple, HeightRows] = OrderedDict()
         self._pending: dict[tuple, Future] = {}
         self._planned: list[tuple] = []
+        self._rows_read: np.ndarray | None = None
         self.heights_kept = 2 + _AHEAD
         self._nodes: dict[Grid, TileNodes | None] = {}
         self._centred: tuple[float, TileFields] | None = None
         self.tile_maps = False
         """Whether :meth:`tile_fields` is asked for every frame (the Blender layout)."""
+        self.keeps_frame_heights = False
+        """Whether :meth:`on_grid` keeps its tile height for :meth:`height_at_cells`."""
 
     @property
     def is_flat(self) -> bool:
@@ -131,13 +137,19 @@ class OceanStage:
             return sea_on_grid(
                 self.tile, self.swell, grid, t_s, spectrum=spectrum, workers=self.fft_workers
             )
+        if self.tile.h0 is None:
+            zero = np.zeros(grid.shape, dtype=np.float32)
+            return OceanFields(zero, zero.copy(), zero.copy(), zero.copy())
         fields = None
         nodes = self._grid_nodes(grid)
         if self.tile_maps and nodes is not None and nodes.shift_m == self._centres():
             fields = self._centred_fields(t_s)
-        return ocean_on_grid(
-            self.tile, grid, t_s, spectrum=spectrum, workers=self.fft_workers, fields=fields
+        stack = tile_surface_stack(
+            self.tile, grid, t_s, fields=fields, spectrum=spectrum, workers=self.fft_workers
         )
+        if self.keeps_frame_heights:  # the landing test of this frame reads its height
+            self._keep(self._height_key(grid, t_s), HeightRows.whole(stack[0].copy()))
+        return ocean_from_stack(self.tile, grid, stack)
 
     def _centres(self) -> tuple[float, float]:
         half_cell = 0.5 * self.params.cell_m
@@ -175,38 +187,53 @@ class OceanStage:
         transforms are computed a few ahead on a background thread (the same bits)."""
         self._planned = [self._height_key(grid, t) for t in times_s]
 
-    def _height_transform(self, key: tuple, workers: int, spectrum=None) -> np.ndarray:
+    def _height_transform(
+        self, key: tuple, workers: int, spectrum=None, rows: np.ndarray | None = None
+    ) -> HeightRows:
+        """The tile's height at ``key``, with ``rows`` (if any) transformed already."""
         t_s, k_cut, shift = key
         if shift is not None:
             h_t = self.tile.spectrum_at(t_s) if spectrum is None else spectrum
-            return self.tile.transform(t_s, (0,), None, workers, self.tile.shifted(h_t, shift))[0]
-        return self.tile.transform(t_s, (0,), k_cut, workers, spectrum)[0]
+            heights = self.tile.height_rows(t_s, None, workers, self.tile.shifted(h_t, shift))
+        else:
+            heights = self.tile.height_rows(t_s, k_cut, workers, spectrum)
+        if rows is not None:
+            heights.rows(rows)
+        return heights
 
-    def _height_tile(self, key: tuple) -> np.ndarray:
+    def _height_tile(self, key: tuple) -> HeightRows:
         if key in self._planned:
             i = self._planned.index(key)
             for ahead in self._planned[i : i + _AHEAD]:
                 if ahead not in self._heights and ahead not in self._pending:
-                    self._pending[ahead] = _prefetcher().submit(self._height_transform, ahead, 1)
+                    self._pending[ahead] = _prefetcher().submit(
+                        self._height_transform, ahead, 1, None, self._rows_read
+                    )  # the rows read last: droplets move little from one frame to the next
         if key not in self._heights:
             pending = self._pending.pop(key, None)
             if pending is not None:
-                self._heights[key] = pending.result()
+                self._keep(key, pending.result())
             else:
                 spectrum = self._spectrum_at(key[0])
-                self._heights[key] = self._height_transform(key, self.fft_workers, spectrum)
-            while len(self._heights) > self.heights_kept:
-                self._heights.popitem(last=False)
+                self._keep(key, self._height_transform(key, self.fft_workers, spectrum))
         self._heights.move_to_end(key)
         return self._heights[key]
+
+    def _keep(self, key: tuple, heights: HeightRows) -> None:
+        self._heights[key] = heights
+        self._heights.move_to_end(key)
+        while len(self._heights) > self.heights_kept:
+            self._heights.popitem(last=False)
 
     def height_at_cells(
         self, grid: Grid, t_s: float, rows: np.ndarray, cols: np.ndarray
     ) -> np.ndarray:
         """``height_on_grid(grid, t_s)[rows, cols]``, the same bits: (n,) float32.
 
-        The tile's height transform of the last few times is kept (one inverse FFT
-        each), so several ships' droplets at one time share it.
+        The tile's height of the last few times is kept, so several ships' droplets
+        at one time share it: its transform down the columns, and the rows the
+        droplets read (:class:`~shipwake_cli.physics.ocean.HeightRows`); the frame
+        :meth:`on_grid` computed last is read from its own height.
         """
         x, y = grid.x_m()[cols], grid.y_m()[rows]
         if self.tile.h0 is None:
@@ -216,9 +243,11 @@ class OceanStage:
             tile = self._height_tile(key)
             nodes = self._grid_nodes(grid)
             if nodes is not None:  # the grid's cells are the shifted tile's nodes
-                height = tile[nodes.rows[rows], nodes.cols[cols]]
+                self._rows_read = nodes.rows[rows]
+                height = tile.at(self._rows_read, nodes.cols[cols])
             else:
-                height = sample_periodic_at(tile, self.tile.cell_m, x, y)
+                self._rows_read = tap_rows(self.tile.cell_m, self.tile.cells, y)
+                height = sample_periodic_at(tile.rows(self._rows_read), self.tile.cell_m, x, y)
         if len(self.swell):
             return (height + swell_height_at(self.swell, x, y, t_s)).astype(np.float32)
         return height

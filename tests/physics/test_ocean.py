@@ -262,6 +262,32 @@ def test_shifted_samples_are_the_mode_sum_at_the_shifted_points(shift):
     assert float(got.height_m.std()) > 0.01
 
 
+@pytest.mark.parametrize("cells", [64, 256])
+@pytest.mark.parametrize(("shift", "cut"), [(None, None), ((0.3, 0.7), None), (None, 0.9)])
+def test_height_rows_on_demand_are_the_whole_transforms_bits(cells, shift, cut):
+    """The column pass kept and the rows transformed when read (the spray's landing test)
+    give each row the bits of the whole 2-D inverse transform, in any order of reading."""
+    params = OceanParams(
+        spectrum="jonswap", wind_speed_mps=9.0, tile_size_m=300.0, tile_cells=cells,
+        choppiness=1.0, seed=4, fetch_m=80_000.0,
+    )  # fmt: skip
+    tile = OceanTile(params)
+    t = -2.375
+    h_t = tile.spectrum_at(t)
+    if shift is not None:
+        h_t = tile.shifted(h_t, shift)
+    k_cut = None if cut is None else cut * np.pi * cells / 300.0
+    whole = tile.transform(t, (0,), k_cut, 1, h_t)[0]
+    rows = tile.height_rows(t, k_cut, 1, h_t)
+    rng = np.random.default_rng(cells)
+    for _ in range(3):
+        r, c = rng.integers(0, cells, 200), rng.integers(0, cells, 200)
+        np.testing.assert_array_equal(rows.at(r, c).view(np.uint32), whole[r, c].view(np.uint32))
+    everything = rows.rows(np.arange(cells))
+    np.testing.assert_array_equal(everything.view(np.uint32), whole.view(np.uint32))
+    assert float(whole.std()) > 0.01
+
+
 def test_world_normals_of_a_plane_and_of_a_gerstner_wave():
     grid = Grid.from_domain((10.0, -4.0), (40.0, 30.0), 0.25)
     x, y = grid.mesh_m()

@@ -2,8 +2,10 @@
 
 Modules (private to this package; import from ``shipwake_cli.physics.ocean``):
 
-* ``tile``: the periodic tile (spectrum drawn once, evaluated at any time) and
-  the sea on a world grid (:func:`ocean_on_grid`).
+* ``tile``: the periodic tile (spectrum drawn once, evaluated at any time).
+* ``on_grid``: the sea on a world grid (:func:`ocean_on_grid`).
+* ``height_rows``: the tile's height with its rows transformed when read (what
+  the spray's landing test reads).
 * ``spectra``: wave spectra, directional spreading, the dispersion relation.
 * ``modehash``: counter-based random numbers per wavenumber (the seeding).
 * ``periodic``, ``periodic_kernels``: periodic Catmull-Rom sampling of the tile.
@@ -13,20 +15,25 @@ Modules (private to this package; import from ``shipwake_cli.physics.ocean``):
 * ``swell``: regular swell evaluated exactly at every world point.
 """
 
-from shipwake_cli.physics.ocean.periodic import TileNodes, sample_periodic_at
+from shipwake_cli.physics.ocean.height_rows import HeightRows
+from shipwake_cli.physics.ocean.on_grid import (
+    OceanFields,
+    grid_nodes,
+    grid_wavenumber_cut,
+    ocean_from_stack,
+    ocean_height_on_grid,
+    ocean_on_grid,
+    tile_surface_stack,
+)
+from shipwake_cli.physics.ocean.periodic import TileNodes, sample_periodic_at, tap_rows
 from shipwake_cli.physics.ocean.surface import surface_normals
 from shipwake_cli.physics.ocean.swell import sea_height_on_grid, sea_on_grid, swell_height_at
 from shipwake_cli.physics.ocean.tile import (
-    OceanFields,
     OceanParams,
     OceanTile,
     TileFields,
     foam_from_j_minus,
-    grid_nodes,
-    grid_wavenumber_cut,
     mode_indices,
-    ocean_height_on_grid,
-    ocean_on_grid,
 )
 from shipwake_cli.physics.ocean.wave_modes import (
     SwellComponent,
@@ -38,6 +45,7 @@ from shipwake_cli.physics.ocean.wave_modes import (
 )
 
 __all__ = [
+    "HeightRows",
     "OceanFields",
     "OceanParams",
     "OceanTile",
@@ -50,6 +58,7 @@ __all__ = [
     "grid_nodes",
     "grid_wavenumber_cut",
     "mode_indices",
+    "ocean_from_stack",
     "ocean_height_on_grid",
     "ocean_on_grid",
     "sample_periodic_at",
@@ -58,6 +67,8 @@ __all__ = [
     "surface_normals",
     "swell_height_at",
     "swell_modes",
+    "tap_rows",
     "tile_modes",
+    "tile_surface_stack",
     "wavenumber_rad_m",
 ]

@@ -107,6 +107,11 @@ def sample_periodic_at(field: np.ndarray, cell_m: float, x_m: np.ndarray, y_m: n
     return out if out is not None else np.zeros(0, np.float32)
 
 
+def tap_rows(cell_m: float, n: int, y_m: np.ndarray) -> np.ndarray:
+    """The rows of an (N, N) tile :func:`sample_periodic_at` reads at world ``y_m``: (m, 4)."""
+    return _cubic_taps(np.asarray(y_m) / cell_m, n)[0]
+
+
 @dataclass(frozen=True, eq=False)
 class TileNodes:
     """A world grid of the tile's own cell: every cell centre is a node of the tile's

@@ -24,16 +24,14 @@ from __future__ import annotations
 import numpy as np
 
 from shipwake_cli.grid import Grid
-from shipwake_cli.physics.ocean.tile import (
+from shipwake_cli.physics.ocean.on_grid import (
     SURFACE_ROWS,
     OceanFields,
-    OceanTile,
-    _j_minus,
-    foam_from_j_minus,
     ocean_height_on_grid,
     ocean_on_grid,
     tile_rows_on_grid,
 )
+from shipwake_cli.physics.ocean.tile import OceanTile, _j_minus, foam_from_j_minus
 from shipwake_cli.physics.ocean.wave_modes import WaveModes
 
 
