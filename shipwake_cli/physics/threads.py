@@ -8,11 +8,14 @@ same on any number of cores.
 
 from __future__ import annotations
 
+import itertools
 import os
 import threading
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from typing import TypeVar
+
+import numpy as np
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -38,3 +41,13 @@ def in_parallel(fn: Callable[[T], R], items: Sequence[T]) -> list[R]:
     if _THREADS is None:
         _THREADS = ThreadPoolExecutor(min(cores, 4), thread_name_prefix=_THREAD_PREFIX)
     return list(_THREADS.map(fn, items))
+
+
+ROW_BLOCKS = 8
+"""Row blocks a grid is evaluated in, on threads side by side (any number gives the same bits)."""
+
+
+def row_blocks(ny: int, blocks: int = ROW_BLOCKS) -> list[tuple[int, int]]:
+    """(r0, r1) of up to ``blocks`` contiguous row blocks covering ``ny`` rows."""
+    edges = np.linspace(0, ny, min(blocks, max(ny, 1)) + 1).round().astype(int)
+    return [(int(a), int(b)) for a, b in itertools.pairwise(edges) if b > a]

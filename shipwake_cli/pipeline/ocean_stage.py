@@ -25,7 +25,7 @@ from shipwake_cli.physics.ocean import (
     WaveModes,
     grid_nodes,
     grid_wavenumber_cut,
-    ocean_from_stack,
+    ocean_from_surface,
     ocean_height_on_grid,
     sample_periodic_at,
     sea_height_on_grid,
@@ -33,7 +33,7 @@ from shipwake_cli.physics.ocean import (
     swell_height_at,
     swell_modes,
     tap_rows,
-    tile_surface_stack,
+    tile_surface,
 )
 from shipwake_cli.physics.threads import usable_cores
 from shipwake_cli.scenario.model import OceanSpec
@@ -144,12 +144,12 @@ class OceanStage:
         nodes = self._grid_nodes(grid)
         if self.tile_maps and nodes is not None and nodes.shift_m == self._centres():
             fields = self._centred_fields(t_s)
-        stack = tile_surface_stack(
+        surface = tile_surface(
             self.tile, grid, t_s, fields=fields, spectrum=spectrum, workers=self.fft_workers
         )
         if self.keeps_frame_heights:  # the landing test of this frame reads its height
-            self._keep(self._height_key(grid, t_s), HeightRows.whole(stack[0].copy()))
-        return ocean_from_stack(self.tile, grid, stack)
+            self._keep(self._height_key(grid, t_s), HeightRows.whole(surface.height_m.copy()))
+        return ocean_from_surface(self.tile, grid, surface)
 
     def _centres(self) -> tuple[float, float]:
         half_cell = 0.5 * self.params.cell_m

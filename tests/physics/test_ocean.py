@@ -10,6 +10,7 @@ from shipwake_cli.physics.ocean import (
     OceanParams,
     OceanTile,
     foam_from_j_minus,
+    grid_nodes,
     mode_indices,
     ocean_on_grid,
     surface_normals,
@@ -348,6 +349,34 @@ def test_aligned_world_grid_repeats_the_tile_exactly():
     np.testing.assert_array_equal(world.dx_m, fields.dx_m[np.ix_(rows, cols)])
     foam = fields.foam(tile.params.foam_threshold, tile.params.foam_fade)
     np.testing.assert_array_equal(world.foam, foam[np.ix_(rows, cols)])
+
+
+@pytest.mark.parametrize("excess", [True, False])
+def test_compiled_fields_on_nodes_are_the_numpy_definitions_bits(excess):
+    """Height, dx, dy and foam gathered at the nodes with J- and foam in one compiled pass:
+    the bits of the numpy definition (gather, ``_j_minus``, ``foam_from_j_minus``), on
+    random fields with zeros of both signs, infinities and NaN among them."""
+    from shipwake_cli.physics.ocean.on_grid import TileSurface, ocean_from_surface
+    from shipwake_cli.physics.ocean.periodic import take_nodes
+    from shipwake_cli.physics.ocean.tile import _j_minus
+
+    tile = _seam_tile()
+    n, c = tile.cells, tile.cell_m
+    rng = np.random.default_rng(7)
+    f = rng.standard_normal((6, n, n)).astype(np.float32) * np.float32(0.6)
+    special = np.array([0.0, -0.0, np.inf, -np.inf, np.nan, 1e-38, -1.0, 1.0], np.float32)
+    f.reshape(6, -1)[:, :: n + 3] = np.resize(special, f.reshape(6, -1)[:, :: n + 3].shape[1])
+    surface = TileSurface(*f, excess)
+    grid = Grid((-2.4 * n * c, 0.7 * n * c), (c, -c), (n + 5, 2 * n - 3))
+    got = ocean_from_surface(tile, grid, surface)
+    jxx, jyy = (1.0 + f[3], 1.0 + f[4]) if excess else (f[3], f[4])
+    p = tile.params
+    with np.errstate(invalid="ignore"):  # inf - inf among the special values
+        want = take_nodes(np.stack([*f[:3], _j_minus(jxx, jyy, f[5])]), grid_nodes(tile, grid))
+        foam = foam_from_j_minus(want[3], p.foam_threshold, p.foam_fade)
+    for a, b in zip((got.height_m, got.dx_m, got.dy_m, got.foam), (*want[:3], foam), strict=True):
+        np.testing.assert_array_equal(a.view(np.uint32), b.view(np.uint32))
+    assert np.isnan(got.foam).any() and (got.foam == 1.0).any() and (got.foam == 0.0).any()
 
 
 def test_grid_of_the_tiles_cell_off_its_nodes_is_the_tiles_interpolant():

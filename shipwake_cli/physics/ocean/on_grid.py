@@ -4,8 +4,8 @@ any grid, seamless across tiles.
 On a grid of the tile's own cell the spectrum is shifted onto the grid's points
 (exact, "Shifted samples" in the tile's notes) and the tile's values gathered;
 on any other the tile is interpolated with a periodic Catmull-Rom kernel,
-anti-aliased. :func:`ocean_on_grid` is :func:`tile_surface_stack` (the tile's
-fields the grid reads) then :func:`ocean_from_stack` (the grid's fields).
+anti-aliased. :func:`ocean_on_grid` is :func:`tile_surface` (the tile's fields
+the grid reads) then :func:`ocean_from_surface` (the grid's fields).
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ from shipwake_cli.physics.ocean.tile import (
     _j_minus,
     foam_from_j_minus,
 )
+from shipwake_cli.physics.threads import in_parallel, row_blocks
 
 
 @dataclass(frozen=True, eq=False)
@@ -113,13 +114,36 @@ def ocean_on_grid(
     if tile.h0 is None:
         zero = np.zeros(grid.shape, dtype=np.float32)
         return OceanFields(zero, zero.copy(), zero.copy(), zero.copy())
-    stack = tile_surface_stack(
+    surface = tile_surface(
         tile, grid, t_s, antialias=antialias, fields=fields, spectrum=spectrum, workers=workers
     )
-    return ocean_from_stack(tile, grid, stack, antialias=antialias)
+    return ocean_from_surface(tile, grid, surface, antialias=antialias)
 
 
-def tile_surface_stack(
+@dataclass(frozen=True, eq=False)
+class TileSurface:
+    """The tile's fields a world grid reads at one time: (N, N) float32 each.
+
+    height_m, dx_m, dy_m : displacement, m; jxx, jyy, jxy : the Jacobian's entries,
+    its diagonal less one when ``excess`` (as the transforms give them).
+    """
+
+    height_m: np.ndarray
+    dx_m: np.ndarray
+    dy_m: np.ndarray
+    jxx: np.ndarray
+    jyy: np.ndarray
+    jxy: np.ndarray
+    excess: bool
+
+    def j_minus(self) -> np.ndarray:
+        """J- on the tile (:func:`~shipwake_cli.physics.ocean.tile._j_minus`)."""
+        if self.excess:
+            return _j_minus(1.0 + self.jxx, 1.0 + self.jyy, self.jxy)
+        return _j_minus(self.jxx, self.jyy, self.jxy)
+
+
+def tile_surface(
     tile: OceanTile,
     grid: Grid,
     t_s: float,
@@ -128,46 +152,50 @@ def tile_surface_stack(
     fields: TileFields | None = None,
     spectrum: np.ndarray | None = None,
     workers: int = -1,
-) -> np.ndarray:
-    """What :func:`ocean_on_grid` reads ``grid``'s fields from: the (shifted) tile's height,
-    dx, dy and J-, (4, N, N) float32 (arguments as there). Its height is the bits of
-    ``tile.transform(t_s, (0,), grid_wavenumber_cut(tile, grid, antialias), ...)[0]``
-    of the spectrum shifted by ``grid_nodes(tile, grid, antialias).shift_m`` (if any)."""
-    nodes = grid_nodes(tile, grid, antialias)
+) -> TileSurface:
+    """What :func:`ocean_on_grid` reads ``grid``'s fields from (arguments as there): the
+    (shifted) tile's fields. Its height is the bits of ``tile.transform(t_s, (0,),
+    grid_wavenumber_cut(tile, grid, antialias), ...)[0]`` of the spectrum shifted by
+    ``grid_nodes(tile, grid, antialias).shift_m`` (if any)."""
     if fields is not None:
-        return np.stack([fields.height_m, fields.dx_m, fields.dy_m, fields.j_minus()])
+        f = fields
+        return TileSurface(f.height_m, f.dx_m, f.dy_m, f.jxx, f.jyy, f.jxy, False)
+    nodes = grid_nodes(tile, grid, antialias)
+    k_cut = None if nodes is not None else grid_wavenumber_cut(tile, grid, antialias)
     if nodes is not None:
         h_t = tile.spectrum_at(t_s) if spectrum is None else spectrum
-        return _surface_stack(tile, t_s, None, tile.shifted(h_t, nodes.shift_m), workers)
-    k_cut = grid_wavenumber_cut(tile, grid, antialias)
-    return _surface_stack(tile, t_s, k_cut, spectrum, workers)
-
-
-def ocean_from_stack(
-    tile: OceanTile, grid: Grid, stack: np.ndarray, *, antialias: bool = True
-) -> OceanFields:
-    """:func:`ocean_on_grid`'s fields from its :func:`tile_surface_stack`."""
-    nodes = grid_nodes(tile, grid, antialias)
-    if nodes is not None:
-        height, dx, dy, j_minus = take_nodes(stack, nodes)
-    else:
-        height, dx, dy, j_minus = sample_periodic(stack, tile.cell_m, grid.x_m(), grid.y_m())
-    p = tile.params
-    return OceanFields(height, dx, dy, foam_from_j_minus(j_minus, p.foam_threshold, p.foam_fade))
-
-
-def _surface_stack(
-    tile: OceanTile, t_s: float, k_cut: float | None, spectrum: np.ndarray | None, workers: int
-) -> np.ndarray:
-    """(4, N, N) height, dx, dy, J- of the tile, without the slopes' transforms."""
-    n = tile.cells
+        spectrum = tile.shifted(h_t, nodes.shift_m)
     if len(tile._multipliers) == 3:  # no choppiness: flat displacement, J- = 1
         height = tile.transform(t_s, (0,), k_cut, workers, spectrum)[0]
-        flat = _flat_fields(n, tile.cell_m)
-        return np.stack([height, flat.dx_m, flat.dy_m, flat.j_minus()])
+        flat = _flat_fields(tile.cells, tile.cell_m)
+        return TileSurface(height, flat.dx_m, flat.dy_m, flat.jxx, flat.jyy, flat.jxy, False)
     out = tile.transform(t_s, SURFACE_ROWS, k_cut, workers, spectrum)
-    j_minus = _j_minus(1.0 + out[3], 1.0 + out[4], out[5])
-    return np.stack([out[0], out[1], out[2], j_minus])
+    return TileSurface(*out, True)
+
+
+def ocean_from_surface(
+    tile: OceanTile, grid: Grid, surface: TileSurface, *, antialias: bool = True
+) -> OceanFields:
+    """:func:`ocean_on_grid`'s fields from its :func:`tile_surface`: on a grid of the
+    tile's cell gathered with J- and foam in one compiled pass (the numpy bits), on any
+    other sampled."""
+    p = tile.params
+    nodes = grid_nodes(tile, grid, antialias)
+    if nodes is None:
+        s = surface
+        stack = np.stack([s.height_m, s.dx_m, s.dy_m, s.j_minus()])
+        height, dx, dy, j_minus = sample_periodic(stack, tile.cell_m, grid.x_m(), grid.y_m())
+        return OceanFields(
+            height, dx, dy, foam_from_j_minus(j_minus, p.foam_threshold, p.foam_fade)
+        )
+    from shipwake_cli.physics.ocean.on_grid_kernels import surface_on_nodes
+
+    out = np.empty((4, len(nodes.rows), len(nodes.cols)), np.float32)
+    ramp = np.array([p.foam_threshold, p.foam_fade], np.float32)
+    s = surface
+    args = (s.height_m, s.dx_m, s.dy_m, s.jxx, s.jyy, s.jxy, s.excess, nodes.rows, nodes.cols)
+    in_parallel(lambda b: surface_on_nodes(*args, ramp, *b, out), row_blocks(len(nodes.rows)))
+    return OceanFields(out[0], out[1], out[2], out[3])
 
 
 def ocean_height_on_grid(

@@ -14,7 +14,6 @@ heading (the splat's smoothing is that of the ship's lattice, not the grid's).
 
 from __future__ import annotations
 
-import itertools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -22,10 +21,7 @@ import numpy as np
 
 from shipwake_cli.grid import Grid
 from shipwake_cli.physics.splat.pyramid import SplatAccumulator
-from shipwake_cli.physics.threads import in_parallel
-
-ROW_BLOCKS = 8
-"""Row blocks the grid is evaluated in, on threads side by side (any number gives the same bits)."""
+from shipwake_cli.physics.threads import in_parallel, row_blocks
 
 
 def _kernels():
@@ -97,12 +93,6 @@ class FrameLattice:
         """``out[k] +=`` the field at cell (rows[k], cols[k]): the bits :meth:`add_rows` adds."""
         rows, cols = (np.ascontiguousarray(a, np.int64) for a in (rows, cols))
         _kernels().add_cells(*self._args(pose, grid), rows, cols, out)
-
-
-def row_blocks(ny: int, blocks: int = ROW_BLOCKS) -> list[tuple[int, int]]:
-    """(r0, r1) of up to ``blocks`` contiguous row blocks covering ``ny`` rows."""
-    edges = np.linspace(0, ny, min(blocks, max(ny, 1)) + 1).round().astype(int)
-    return [(int(a), int(b)) for a, b in itertools.pairwise(edges) if b > a]
 
 
 def lattice_over(region: tuple[float, float, float, float], cell_m: float) -> Grid:
