@@ -7,6 +7,7 @@ imports them.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -50,8 +51,13 @@ class RunContext:
 
 def frame_path(pattern: str, frame: int) -> str:
     """``exr/ocean.####.exr`` at frame 7 -> ``exr/ocean.0007.exr`` (one digit per #)."""
-    seq = fileseq.FileSequence(pattern, pad_style=fileseq.PAD_STYLE_HASH1)
-    return seq.frame(frame)
+    return _sequence(pattern).frame(frame)
+
+
+@functools.lru_cache(maxsize=64)
+def _sequence(pattern: str) -> fileseq.FileSequence:
+    """The parsed pattern (fileseq's parser takes milliseconds, holding the GIL)."""
+    return fileseq.FileSequence(pattern, pad_style=fileseq.PAD_STYLE_HASH1)
 
 
 def describe(outdir: Path, rel: str, kind: str, frame: int | None) -> WrittenFile:
