@@ -10,6 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from shipwake_cli.physics.threads import in_parallel
+
 
 def _cubic_taps(u: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
     """Periodic Catmull-Rom taps at continuous indices u: indices (m, 4) and weights (m, 4).
@@ -50,8 +52,10 @@ def sample_periodic(
     out = np.empty((stack.shape[0], len(rows), len(cols)), np.float32)
     from shipwake_cli.physics.ocean.periodic_kernels import taps_2d  # numba starts on first use
 
-    for f in range(stack.shape[0]):
+    def one(f: int) -> None:  # each field on its own (a field's bits do not depend on it)
         taps_2d(np.ascontiguousarray(stack[f]), cols, wx, rows, wy, out[f])
+
+    in_parallel(one, range(stack.shape[0]))
     return out
 
 
