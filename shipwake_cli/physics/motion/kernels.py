@@ -18,6 +18,7 @@ import numpy as np
 from numba import njit
 
 from shipwake_cli.physics.constants import G
+from shipwake_cli.physics.sincos import sin_cos
 from shipwake_cli.physics.threads import usable_cores
 
 _JIT = {"cache": True, "nogil": True, "error_model": "numpy"}
@@ -49,7 +50,7 @@ def _box(s):
     if s < 1e-3:
         s2 = s * s
         return 1.0 - s2 / 6.0, 1.0 - s2 / 10.0
-    sin, cos = math.sin(s), math.cos(s)
+    sin, cos = sin_cos(s)
     return sin / s, 3.0 * (sin - s * cos) / (s * s * s)
 
 
