@@ -296,11 +296,10 @@ def motion_sums(real, imag, kx, ky, omega, omega_e, x_m, y_m, t_s, dt_s, values,
             rates[n, d] = 0.0
     for j in range(kx.shape[0]):
         phase = (kx[j] * x_m + ky[j] * y_m) - omega[j] * t_s
-        zr, zi = math.cos(phase), math.sin(phase)
+        zi, zr = sin_cos(phase)
         rr, ri = 1.0, 0.0
         if count > 1:
-            step = -omega_e[j] * dt_s
-            rr, ri = math.cos(step), math.sin(step)
+            ri, rr = sin_cos(-omega_e[j] * dt_s)
         we = omega_e[j]
         for n in range(count):
             for d in range(6):
