@@ -118,7 +118,11 @@ def run_shipwake(
     """Wall time of ``shipwake run SCENARIO -o OUT`` (this checkout) and its --json report."""
     cmd = [sys.executable, "-m", "shipwake_cli", "run", str(scenario), *extra, "-o", str(out)]
     cmd += ["--overwrite", "-q", "--json"] + (["--workers", str(workers)] if workers else [])
+    # as Python runs an installed tool by default: its modules' bytecode cached (this
+    # machine's environment sets PYTHONDONTWRITEBYTECODE, which recompiles the package's
+    # source, about 0.2 s, at every run)
     env = {**os.environ, "PYTHONPATH": str(REPO)}
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
     start = time.perf_counter()
     done = subprocess.run(cmd, capture_output=True, text=True, cwd=REPO, env=env, check=False)
     wall = time.perf_counter() - start
@@ -149,6 +153,7 @@ def variants(args: argparse.Namespace, folder: Path) -> list[tuple[str, object]]
 def measure(args: argparse.Namespace, folder: Path) -> dict[str, dict]:
     results: dict[str, dict] = {}
     plan = variants(args, folder)
+    warm(plan, folder / "warm", args)
     for rep in range(args.repeats):
         for name, spec in plan:
             out = folder / f"out-{len(results)}-{rep}"
@@ -166,6 +171,18 @@ def measure(args: argparse.Namespace, folder: Path) -> dict[str, dict]:
             if not args.keep:
                 shutil.rmtree(out, ignore_errors=True)
     return results
+
+
+def warm(plan: list[tuple[str, object]], out: Path, args: argparse.Namespace) -> None:
+    """Each command once, untimed: compiled kernels and bytecode cached and the programs'
+    files in the page cache, as after a first run."""
+    for _, spec in plan:
+        shutil.rmtree(out, ignore_errors=True)
+        if spec is None:
+            run_blender(out, args)
+        else:
+            run_shipwake(*spec, out)  # type: ignore[misc]
+    shutil.rmtree(out, ignore_errors=True)
 
 
 def table(results: dict[str, dict], frames: int) -> list[str]:
