@@ -379,6 +379,36 @@ def test_compiled_fields_on_nodes_are_the_numpy_definitions_bits(excess):
     assert np.isnan(got.foam).any() and (got.foam == 1.0).any() and (got.foam == 0.0).any()
 
 
+def test_compiled_tile_foam_and_normals_are_the_numpy_definitions_bits():
+    """The tile's foam and unit normals (the Blender layout's maps) from compiled passes: the
+    bits of ``foam_from_j_minus(j_minus())`` and of numpy's cross product, normalised, on
+    a choppy sea and on fields with zeros, infinities and NaN among them."""
+    from shipwake_cli.physics.ocean.surface import normals_from_tangents, normals_numpy
+
+    params = OceanParams(
+        spectrum="phillips", wind_speed_mps=16.0, tile_size_m=80.0, tile_cells=64,
+        choppiness=1.6, seed=2,
+    )  # fmt: skip
+    tile = OceanTile(params)
+    fields = tile.fields(1.25, shift_m=(0.5 * tile.cell_m, 0.5 * tile.cell_m))
+    p = tile.params
+    want = foam_from_j_minus(fields.j_minus(), p.foam_threshold, p.foam_fade)
+    got = fields.foam(p.foam_threshold, p.foam_fade)
+    np.testing.assert_array_equal(got.view(np.uint32), want.view(np.uint32))
+    assert 0.0 < float(got.mean()) < 1.0
+    tangents = ((fields.jxx, fields.jxy, fields.slope_x), (fields.jxy, fields.jyy, fields.slope_y))
+    got, want = normals_from_tangents(*tangents), normals_numpy(*tangents)
+    np.testing.assert_array_equal(got.view(np.uint32), want.view(np.uint32))
+    rng = np.random.default_rng(11)
+    parts = rng.standard_normal((6, 40, 70)).astype(np.float32)
+    parts[:, 3, :] = 0.0  # no length: z = 1
+    parts[0, 5, :7] = [np.inf, -np.inf, np.nan, 0.0, -0.0, 1e-30, 3e38]
+    with np.errstate(invalid="ignore", over="ignore"):
+        got = normals_from_tangents(tuple(parts[:3]), tuple(parts[3:]))
+        want = normals_numpy(tuple(parts[:3]), tuple(parts[3:]))
+    np.testing.assert_array_equal(got.view(np.uint32), want.view(np.uint32))
+
+
 def test_grid_of_the_tiles_cell_off_its_nodes_is_the_tiles_interpolant():
     # the tile's own cell, 0.3 and 0.7 cells off its lattice: the spectrum is shifted
     # onto the grid's points, so each value is the tile's trigonometric series there

@@ -188,7 +188,7 @@ def ocean_from_surface(
         return OceanFields(
             height, dx, dy, foam_from_j_minus(j_minus, p.foam_threshold, p.foam_fade)
         )
-    from shipwake_cli.physics.ocean.on_grid_kernels import surface_on_nodes
+    from shipwake_cli.physics.ocean.surface_kernels import surface_on_nodes
 
     out = np.empty((4, len(nodes.rows), len(nodes.cols)), np.float32)
     ramp = np.array([p.foam_threshold, p.foam_fade], np.float32)

@@ -18,13 +18,36 @@ from __future__ import annotations
 import numpy as np
 
 from shipwake_cli.grid import Grid
+from shipwake_cli.physics.threads import in_parallel, row_blocks
 
 
 def normals_from_tangents(
     tangent_x: tuple[np.ndarray, np.ndarray, np.ndarray],
     tangent_y: tuple[np.ndarray, np.ndarray, np.ndarray],
 ) -> np.ndarray:
-    """Unit normals ``T_x x T_y / |T_x x T_y|``: (..., 3) float32 from two (x, y, z) tangents."""
+    """Unit normals ``T_x x T_y / |T_x x T_y|``: (..., 3) float32 from two (x, y, z) tangents
+    (a tangent without a length, or NaN, gives z = 1). Six (N, M) float32 arrays are
+    taken by a compiled pass, row blocks on threads, with the bits of
+    :func:`normals_numpy`."""
+    parts = [*tangent_x, *tangent_y]
+    shape = np.shape(parts[0])
+    if len(shape) != 2 or any(
+        not (isinstance(p, np.ndarray) and p.dtype == np.float32 and p.shape == shape)
+        for p in parts
+    ):
+        return normals_numpy(tangent_x, tangent_y)
+    from shipwake_cli.physics.ocean.surface_kernels import unit_normals
+
+    out = np.empty((*shape, 3), np.float32)
+    in_parallel(lambda b: unit_normals(*parts, *b, out), row_blocks(shape[0]))
+    return out
+
+
+def normals_numpy(
+    tangent_x: tuple[np.ndarray, np.ndarray, np.ndarray],
+    tangent_y: tuple[np.ndarray, np.ndarray, np.ndarray],
+) -> np.ndarray:
+    """:func:`normals_from_tangents` by numpy's operations on any broadcastable tangents."""
     ax, ay, az = (np.asarray(c, dtype=np.float32) for c in tangent_x)
     bx, by, bz = (np.asarray(c, dtype=np.float32) for c in tangent_y)
     shape = np.broadcast_shapes(ax.shape, ay.shape, az.shape, bx.shape, by.shape, bz.shape)

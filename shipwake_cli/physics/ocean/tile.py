@@ -74,6 +74,7 @@ from shipwake_cli.physics.ocean import spectra as spectra
 from shipwake_cli.physics.ocean.height_rows import HeightRows, column_pass
 from shipwake_cli.physics.ocean.modehash import mode_gaussians
 from shipwake_cli.physics.ocean.surface import normals_from_tangents
+from shipwake_cli.physics.threads import in_parallel, row_blocks
 
 SPECTRA = ("phillips", "pierson-moskowitz", "jonswap", "tma", "none")
 SPREADINGS = ("donelan-banner", "cos-2s", "mitsuyasu")
@@ -319,8 +320,15 @@ class TileFields:
         )
 
     def foam(self, threshold: float = FOAM_THRESHOLD, fade: float = FOAM_FADE) -> np.ndarray:
-        """Foam 0..1 from J- (:func:`foam_from_j_minus`), (N, N) float32."""
-        return foam_from_j_minus(self.j_minus(), threshold, fade)
+        """Foam 0..1 from J- (:func:`foam_from_j_minus`), (N, N) float32: a compiled pass,
+        row blocks on threads, with the bits of those numpy operations."""
+        from shipwake_cli.physics.ocean.surface_kernels import tile_foam
+
+        out = np.empty(self.jxx.shape, np.float32)
+        ramp = np.array([threshold, fade], np.float32)
+        parts = [np.asarray(a, np.float32) for a in (self.jxx, self.jyy, self.jxy)]
+        in_parallel(lambda b: tile_foam(*parts, ramp, *b, out), row_blocks(out.shape[0]))
+        return out
 
 
 def _j_minus(jxx: np.ndarray, jyy: np.ndarray, jxy: np.ndarray) -> np.ndarray:
