@@ -25,6 +25,7 @@ class _Params(Protocol):
 class Frame(Protocol):
     """What the bound reads of one evaluation (the wake module's frame has it)."""
 
+    culled: dict
     lines: kg.CrestLines
     params: _Params
     cell_m: float
@@ -65,7 +66,20 @@ def _block_boxes(table: kg.TrackTable) -> tuple[np.ndarray, np.ndarray]:
 
 
 def pairs_reaching(f: Frame, first: int, bounds: tuple) -> np.ndarray:
-    """Pairs of neighbouring crest lines (n, n + 1) whose live cells may reach ``bounds``.
+    """Pairs of neighbouring crest lines (n, n + 1) whose live cells may reach ``bounds``:
+    (pairs,) bool for n from ``first``. The pairs' boxes (:func:`pair_boxes`) are kept in
+    ``f.culled`` for the frame's other boxes (each ship's droplets test theirs)."""
+    key = ("boxes", first)
+    if key not in f.culled:
+        f.culled[key] = pair_boxes(f, first)
+    lows, highs, keep = f.culled[key]
+    return _meets(lows, highs, bounds) | keep
+
+
+def pair_boxes(f: Frame, first: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Boxes the live cells of each pair of neighbouring crest lines (n, n + 1), n from
+    ``first``, cannot leave, as (pairs, 4) lows and highs (x at columns 0, 1; y at 2, 3),
+    and the pairs kept whatever the box.
 
     A conservative bound, so the pairs left out have no live cell there: where a
     cell is live the wave is resolved at one of its corners, ``lambda cos^2 theta``
@@ -87,7 +101,8 @@ def pairs_reaching(f: Frame, first: int, bounds: tuple) -> np.ndarray:
         for idx, s in ((n0, s_a), (n0 + 1, s_b)):
             p, r = lines.origin_m[idx], reach + s
             boxes.append(np.stack([p[:, 0] - r, p[:, 0] + r, p[:, 1] - r, p[:, 1] + r], 1))
-        return _meets(np.minimum(boxes[0], boxes[1]), np.maximum(boxes[0], boxes[1]), bounds)
+        none = np.zeros(len(n0), bool)
+        return np.minimum(boxes[0], boxes[1]), np.maximum(boxes[0], boxes[1]), none
     c = np.sqrt(np.clip(f.cut_wavelength_m / np.maximum(lam, 1e-12), 0.0, 1.0))
     c = np.cos(np.minimum(np.arccos(c) + _BIN_WIDTH, np.pi / 2))
     d_lo, d_hi = 0.5 * s_a * c, 0.5 * s_b
@@ -101,7 +116,7 @@ def pairs_reaching(f: Frame, first: int, bounds: tuple) -> np.ndarray:
     hi_y = np.where(used, box[None, :, 3] + r, -inf).max(axis=1)
     lows, highs = np.stack([lo_x, lo_x, lo_y, lo_y], 1), np.stack([hi_x, hi_x, hi_y, hi_y], 1)
     far = d_hi > lines.table.offset_m[-1]  # the line reaches past the table: keep it
-    return _meets(lows, highs, bounds) | far
+    return lows, highs, far
 
 
 def _meets(lows: np.ndarray, highs: np.ndarray, bounds: tuple) -> np.ndarray:
