@@ -181,7 +181,8 @@ def warm(plan: list[tuple[str, object]], out: Path, args: argparse.Namespace) ->
         if spec is None:
             run_blender(out, args)
         else:
-            run_shipwake(*spec, out)  # type: ignore[misc]
+            scenario, workers = spec  # type: ignore[misc]
+            run_shipwake(scenario, out, workers)
     shutil.rmtree(out, ignore_errors=True)
 
 
