@@ -581,3 +581,23 @@ def test_frame_times_ridden_are_the_motions_a_frame_asks():
     lookback = sp.frame_times_ridden(ship, LIGHT, CLOCK, 40, sp.SprayMemo())
     assert len(lookback) >= (LIGHT.lifetime_s + LIGHT.foam_fade_s) * FPS
     assert len(sp.frame_times_ridden(ship, LIGHT, CLOCK, 32, memo)) <= 3
+
+
+@pytest.mark.parametrize(("cell", "radius"), [(0.195, 0.5), (2.0, 0.5), (0.1, 1.3)])
+def test_compiled_landing_splat_is_the_numpy_definitions_bits(cell, radius):
+    """The splash areas summed onto the grid by the compiled pass: the bits of the numpy
+    definition's terms summed by ``np.bincount`` (landings inside, on the edges and
+    outside the grid)."""
+    from shipwake_cli.physics.spray.foam import splat_area_m2, splat_area_m2_numpy
+
+    grid = Grid((-20.0, 15.0), (cell, -cell), (int(30 / cell), int(40 / cell)))
+    rng = np.random.default_rng(int(cell * 1000))
+    n = 3000
+    x = rng.uniform(-25.0, 25.0, n)
+    y = rng.uniform(-20.0, 20.0, n)
+    area = np.pi * radius**2 * rng.uniform(0.0, 1.0, n)
+    got = splat_area_m2(grid, x, y, area, radius)
+    want = splat_area_m2_numpy(grid, x, y, area, radius)
+    np.testing.assert_array_equal(got.view(np.uint64), want.view(np.uint64))
+    inside = (x > -20.0) & (x < -20.0 + grid.nx * cell) & (y < 15.0) & (y > 15.0 - grid.ny * cell)
+    assert got.sum() > 0.5 * area[inside].sum()

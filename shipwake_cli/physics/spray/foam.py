@@ -63,6 +63,17 @@ def splat_area_m2(
     out = np.zeros(grid.ny * grid.nx, np.float64)
     if len(x_m) == 0:
         return out.reshape(grid.shape)
+    r0, c0, offsets, wr, wc, norm = _tents(grid, x_m, y_m, half_width_m)
+    from shipwake_cli.physics.spray.foam_kernels import add_terms
+
+    area = np.ascontiguousarray(area_m2, np.float64)
+    add_terms(r0, c0, offsets, np.array(wr), np.array(wc), area, norm, grid.ny, grid.nx, out)
+    return out.reshape(grid.shape)
+
+
+def _tents(grid: Grid, x_m: np.ndarray, y_m: np.ndarray, half_width_m: float) -> tuple:
+    """Each point's tent weights along rows and columns at its cell's offsets, and their
+    normalisation: r0, c0 (n,), offsets (k,), weights per offset, norm (n,)."""
     row, col = grid.fractional_index(x_m, y_m)
     hw = max(1.0, half_width_m / grid.cell_size_m)
     m = int(np.ceil(hw))
@@ -71,7 +82,18 @@ def splat_area_m2(
     offsets = np.arange(-m, m + 2)
     wr = [np.clip(1.0 - np.abs(row - (r0 + d)) / hw, 0.0, None) for d in offsets]
     wc = [np.clip(1.0 - np.abs(col - (c0 + d)) / hw, 0.0, None) for d in offsets]
-    norm = sum(wr) * sum(wc)
+    return r0, c0, offsets, wr, wc, sum(wr) * sum(wc)
+
+
+def splat_area_m2_numpy(
+    grid: Grid, x_m: np.ndarray, y_m: np.ndarray, area_m2: np.ndarray, half_width_m: float
+) -> np.ndarray:
+    """:func:`splat_area_m2` by numpy's operations (its definition: the terms in order,
+    summed by ``np.bincount``)."""
+    out = np.zeros(grid.ny * grid.nx, np.float64)
+    if len(x_m) == 0:
+        return out.reshape(grid.shape)
+    r0, c0, offsets, wr, wc, norm = _tents(grid, x_m, y_m, half_width_m)
     flat, weights = [], []
     for dr, w_row in zip(offsets, wr, strict=True):
         r = r0 + dr
