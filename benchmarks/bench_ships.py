@@ -13,9 +13,11 @@ and one repeat (a smoke test of the benchmark, not a measurement).
 * ``alone``: ``--frames 30`` of a 48-frame scenario with one destroyer
   (the first frame of any run, chunk or farm task; goal: at most 3x).
 * ``eval``: one Kelvin wake plus stern foam evaluation of a destroyer on a
-  200 x 200 m domain at 1024^2 cells, in process: the first (which builds the
-  ship-frame pattern) and the median of the next 10 frame times (goal: 30 ms),
-  beside the per-time path (``kelvin_wake_m`` + ``stern_foam``) on the same grid.
+  200 x 200 m domain at 1024^2 cells, in process, as the pipeline evaluates them
+  on a straight track (the waves' and the stern strip's ship-frame lattices): the
+  first (which builds the lattices) and the median of the next 10 frame times
+  (goal: 30 ms), beside the per-time path (``kelvin_wake_m`` + ``stern_foam``) on
+  the same grid.
 * ``fleet``: 8 destroyers that do not overlap (four lanes 100 m apart, two
   ships 200 m apart in each), frames 1 to 12, 400 m domain (goal: at most 4x).
 * ``readme``: ``shipwake run examples/two_ships.yaml -o OUT`` (goal: 20 s),
@@ -135,6 +137,8 @@ def goal_eval(cells: int) -> list[str]:
         KelvinParams,
         KelvinShip,
         SternFoamParams,
+        SternFoamShip,
+        is_stationary,
         kelvin_wake_m,
         stern_foam,
     )
@@ -147,11 +151,12 @@ def goal_eval(cells: int) -> list[str]:
     track = Track.straight((-20.0, 0.0), 0.0, 9.0)
     kp, fp = KelvinParams(), SternFoamParams()
     ship = KelvinShip(track, hull, kp, grid)
+    strip = SternFoamShip(track, hull, fp, grid, is_stationary(track))  # as the pipeline has it
 
     def pattern(t: float) -> None:
         out = np.zeros(grid.shape, np.float32)
         ship.add_to(out, t)
-        stern_foam(grid, track, hull, t, fp)
+        strip.foam(t)
 
     def per_time(t: float) -> None:
         kelvin_wake_m(grid, track, hull, t, kp)
