@@ -8,6 +8,7 @@ bits the whole grid has there, or a frame alone would differ from a full run.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -103,6 +104,28 @@ def test_frame_alone_equals_the_sequential_frame(tmp_path):
         assert len(a) > 50
         for name in ("ids", "positions_m", "velocities_mps", "radii_m"):
             np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+    np.testing.assert_array_equal(last.surface.foam, frames[-1].surface.foam)
+    np.testing.assert_array_equal(last.surface.height, frames[-1].surface.height)
+
+
+def test_one_ship_alone_on_the_tiles_cell_equals_the_sequential_frame(tmp_path):
+    """One ship's droplets (the look-back's heights computed ahead with the rows they read
+    last) on a grid of the tile's cell: a frame alone has the full run's bits."""
+    text = SCENARIO.format(kelvin="", swell="", cell=3.125)
+    text = re.sub(r"  - name: turning.*?(?=^wake:)", "", text, flags=re.S | re.M)
+    path = tmp_path / "one.yaml"
+    path.write_text(text)
+    s = load_scenario(path)
+    assert len(s.ships) == 1
+    seq = FrameComputer(s)
+    frames = [seq.compute(f) for f in range(1, 31)]
+    alone = FrameComputer(s)
+    last = alone.compute(30)
+    assert alone.ocean.readers == 1
+    (a,), (b,) = last.spray, frames[-1].spray
+    assert len(a) > 50
+    for name in ("ids", "positions_m", "velocities_mps", "radii_m"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
     np.testing.assert_array_equal(last.surface.foam, frames[-1].surface.foam)
     np.testing.assert_array_equal(last.surface.height, frames[-1].surface.height)
 

@@ -90,6 +90,7 @@ class FrameComputer:
             if len(self.scenario.ships) > 1:  # each ship's droplets look at the same frames
                 cells = self.scenario.ocean.tile_cells
                 self.ocean.heights_kept = max(cache_size(wanted, (cells, cells)), 8)
+                self.ocean.readers = len(self.scenario.ships)
             self.ocean.keeps_frame_heights = True
             return LandingSurface(self.grid, self.height_at_cells)
         keep = cache_size(wanted, self.grid.shape)

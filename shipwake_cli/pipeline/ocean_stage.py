@@ -113,6 +113,9 @@ class OceanStage:
         """Whether :meth:`tile_fields` is asked for every frame (the Blender layout)."""
         self.keeps_frame_heights = False
         """Whether :meth:`on_grid` keeps its tile height for :meth:`height_at_cells`."""
+        self.readers = 1
+        """Ships whose droplets read :meth:`height_at_cells` at the same times, in turn: with
+        more than one, the heights computed ahead are whole (their rows are not known)."""
 
     @property
     def is_flat(self) -> bool:
@@ -207,8 +210,8 @@ class OceanStage:
             for ahead in self._planned[i : i + _AHEAD]:
                 if ahead not in self._heights and ahead not in self._pending:
                     self._pending[ahead] = _prefetcher().submit(
-                        self._height_transform, ahead, 1, None, self._rows_read
-                    )  # the rows read last: droplets move little from one frame to the next
+                        self._height_transform, ahead, 1, None, self._rows_ahead()
+                    )
         if key not in self._heights:
             pending = self._pending.pop(key, None)
             if pending is not None:
@@ -218,6 +221,13 @@ class OceanStage:
                 self._keep(key, self._height_transform(key, self.fft_workers, spectrum))
         self._heights.move_to_end(key)
         return self._heights[key]
+
+    def _rows_ahead(self) -> np.ndarray | None:
+        """The rows to transform with a height computed ahead: one ship's, those it read last
+        (droplets move little from one frame to the next); several ships', all."""
+        if self.readers > 1:
+            return np.arange(self.tile.cells)
+        return self._rows_read
 
     def _keep(self, key: tuple, heights: HeightRows) -> None:
         self._heights[key] = heights
