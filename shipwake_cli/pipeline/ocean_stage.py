@@ -25,15 +25,14 @@ from shipwake_cli.physics.ocean import (
     WaveModes,
     grid_nodes,
     grid_wavenumber_cut,
-    ocean_from_surface,
     ocean_height_on_grid,
+    ocean_on_grid,
     sample_periodic_at,
     sea_height_on_grid,
     sea_on_grid,
     swell_height_at,
     swell_modes,
     tap_rows,
-    tile_surface,
 )
 from shipwake_cli.physics.threads import usable_cores
 from shipwake_cli.scenario.model import OceanSpec
@@ -140,19 +139,19 @@ class OceanStage:
             return sea_on_grid(
                 self.tile, self.swell, grid, t_s, spectrum=spectrum, workers=self.fft_workers
             )
-        if self.tile.h0 is None:
-            zero = np.zeros(grid.shape, dtype=np.float32)
-            return OceanFields(zero, zero.copy(), zero.copy(), zero.copy())
         fields = None
         nodes = self._grid_nodes(grid)
         if self.tile_maps and nodes is not None and nodes.shift_m == self._centres():
             fields = self._centred_fields(t_s)
-        surface = tile_surface(
-            self.tile, grid, t_s, fields=fields, spectrum=spectrum, workers=self.fft_workers
-        )
-        if self.keeps_frame_heights:  # the landing test of this frame reads its height
-            self._keep(self._height_key(grid, t_s), HeightRows.whole(surface.height_m.copy()))
-        return ocean_from_surface(self.tile, grid, surface)
+        key = self._height_key(grid, t_s)
+
+        def keep(height: np.ndarray) -> None:  # the landing test of this frame reads it
+            self._keep(key, HeightRows.whole(height.copy()))
+
+        return ocean_on_grid(
+            self.tile, grid, t_s, spectrum=spectrum, workers=self.fft_workers, fields=fields,
+            keep_height=keep if self.keeps_frame_heights else None,
+        )  # fmt: skip
 
     def _centres(self) -> tuple[float, float]:
         half_cell = 0.5 * self.params.cell_m

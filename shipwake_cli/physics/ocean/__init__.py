@@ -20,10 +20,8 @@ from shipwake_cli.physics.ocean.on_grid import (
     OceanFields,
     grid_nodes,
     grid_wavenumber_cut,
-    ocean_from_surface,
     ocean_height_on_grid,
     ocean_on_grid,
-    tile_surface,
 )
 from shipwake_cli.physics.ocean.periodic import TileNodes, sample_periodic_at, tap_rows
 from shipwake_cli.physics.ocean.surface import surface_normals
@@ -58,7 +56,6 @@ __all__ = [
     "grid_nodes",
     "grid_wavenumber_cut",
     "mode_indices",
-    "ocean_from_surface",
     "ocean_height_on_grid",
     "ocean_on_grid",
     "sample_periodic_at",
@@ -69,6 +66,5 @@ __all__ = [
     "swell_modes",
     "tap_rows",
     "tile_modes",
-    "tile_surface",
     "wavenumber_rad_m",
 ]

@@ -4,12 +4,13 @@ any grid, seamless across tiles.
 On a grid of the tile's own cell the spectrum is shifted onto the grid's points
 (exact, "Shifted samples" in the tile's notes) and the tile's values gathered;
 on any other the tile is interpolated with a periodic Catmull-Rom kernel,
-anti-aliased. :func:`ocean_on_grid` is :func:`tile_surface` (the tile's fields
-the grid reads) then :func:`ocean_from_surface` (the grid's fields).
+anti-aliased. :func:`ocean_on_grid` is the tile's fields the grid reads
+(``_tile_surface``), then :func:`ocean_from_surface` (the grid's fields).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -93,6 +94,7 @@ def ocean_on_grid(
     fields: TileFields | None = None,
     spectrum: np.ndarray | None = None,
     workers: int = -1,
+    keep_height: Callable[[np.ndarray], None] | None = None,
 ) -> OceanFields:
     """The ambient sea at time ``t_s`` (s) on a world grid, seamless across tiles.
 
@@ -110,13 +112,17 @@ def ocean_on_grid(
         ``tile.fields(t_s, grid_wavenumber_cut(tile, grid, antialias))``
     spectrum : ``tile.spectrum_at(t_s)`` if the caller has it
     workers : FFT threads (see :meth:`OceanTile.fields`)
+    keep_height : called with the (shifted) tile's height the grid reads, (N, N)
+        float32: the bits of ``tile.transform(t_s, (0,), grid_wavenumber_cut(tile,
+        grid, antialias), ...)[0]`` of the spectrum shifted by ``grid_nodes(tile, grid,
+        antialias).shift_m`` (if any), which the spray's landing test reads
     """
     if tile.h0 is None:
         zero = np.zeros(grid.shape, dtype=np.float32)
         return OceanFields(zero, zero.copy(), zero.copy(), zero.copy())
-    surface = tile_surface(
-        tile, grid, t_s, antialias=antialias, fields=fields, spectrum=spectrum, workers=workers
-    )
+    surface = _tile_surface(tile, grid, t_s, antialias, fields, spectrum, workers)
+    if keep_height is not None:
+        keep_height(surface.height_m)
     return ocean_from_surface(tile, grid, surface, antialias=antialias)
 
 
@@ -143,20 +149,9 @@ class TileSurface:
         return _j_minus(self.jxx, self.jyy, self.jxy)
 
 
-def tile_surface(
-    tile: OceanTile,
-    grid: Grid,
-    t_s: float,
-    *,
-    antialias: bool = True,
-    fields: TileFields | None = None,
-    spectrum: np.ndarray | None = None,
-    workers: int = -1,
-) -> TileSurface:
+def _tile_surface(tile, grid, t_s, antialias, fields, spectrum, workers) -> TileSurface:
     """What :func:`ocean_on_grid` reads ``grid``'s fields from (arguments as there): the
-    (shifted) tile's fields. Its height is the bits of ``tile.transform(t_s, (0,),
-    grid_wavenumber_cut(tile, grid, antialias), ...)[0]`` of the spectrum shifted by
-    ``grid_nodes(tile, grid, antialias).shift_m`` (if any)."""
+    (shifted) tile's fields."""
     if fields is not None:
         f = fields
         return TileSurface(f.height_m, f.dx_m, f.dy_m, f.jxx, f.jyy, f.jxy, False)
@@ -176,7 +171,7 @@ def tile_surface(
 def ocean_from_surface(
     tile: OceanTile, grid: Grid, surface: TileSurface, *, antialias: bool = True
 ) -> OceanFields:
-    """:func:`ocean_on_grid`'s fields from its :func:`tile_surface`: on a grid of the
+    """:func:`ocean_on_grid`'s fields from its ``_tile_surface``: on a grid of the
     tile's cell gathered with J- and foam in one compiled pass (the numpy bits), on any
     other sampled."""
     p = tile.params
