@@ -368,7 +368,7 @@ def test_compiled_fields_on_nodes_are_the_numpy_definitions_bits(excess):
     f.reshape(6, -1)[:, :: n + 3] = np.resize(special, f.reshape(6, -1)[:, :: n + 3].shape[1])
     surface = TileSurface(*f, excess)
     grid = Grid((-2.4 * n * c, 0.7 * n * c), (c, -c), (n + 5, 2 * n - 3))
-    got = ocean_from_surface(tile, grid, surface)
+    got = ocean_from_surface(tile, grid, surface, grid_nodes(tile, grid))
     jxx, jyy = (1.0 + f[3], 1.0 + f[4]) if excess else (f[3], f[4])
     p = tile.params
     with np.errstate(invalid="ignore"):  # inf - inf among the special values

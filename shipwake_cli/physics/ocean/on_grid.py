@@ -120,10 +120,12 @@ def ocean_on_grid(
     if tile.h0 is None:
         zero = np.zeros(grid.shape, dtype=np.float32)
         return OceanFields(zero, zero.copy(), zero.copy(), zero.copy())
-    surface = _tile_surface(tile, grid, t_s, antialias, fields, spectrum, workers)
+    nodes = grid_nodes(tile, grid, antialias)
+    k_cut = None if nodes is not None else grid_wavenumber_cut(tile, grid, antialias)
+    surface = _tile_surface(tile, t_s, nodes, k_cut, fields, spectrum, workers)
     if keep_height is not None:
         keep_height(surface.height_m)
-    return ocean_from_surface(tile, grid, surface, antialias=antialias)
+    return ocean_from_surface(tile, grid, surface, nodes)
 
 
 @dataclass(frozen=True, eq=False)
@@ -149,14 +151,13 @@ class TileSurface:
         return _j_minus(self.jxx, self.jyy, self.jxy)
 
 
-def _tile_surface(tile, grid, t_s, antialias, fields, spectrum, workers) -> TileSurface:
-    """What :func:`ocean_on_grid` reads ``grid``'s fields from (arguments as there): the
+def _tile_surface(tile, t_s, nodes, k_cut, fields, spectrum, workers) -> TileSurface:
+    """What :func:`ocean_on_grid` reads its grid's fields from (arguments as there; nodes
+    and k_cut : the grid's :func:`grid_nodes` and :func:`grid_wavenumber_cut`): the
     (shifted) tile's fields."""
     if fields is not None:
         f = fields
         return TileSurface(f.height_m, f.dx_m, f.dy_m, f.jxx, f.jyy, f.jxy, False)
-    nodes = grid_nodes(tile, grid, antialias)
-    k_cut = None if nodes is not None else grid_wavenumber_cut(tile, grid, antialias)
     if nodes is not None:
         h_t = tile.spectrum_at(t_s) if spectrum is None else spectrum
         spectrum = tile.shifted(h_t, nodes.shift_m)
@@ -169,13 +170,12 @@ def _tile_surface(tile, grid, t_s, antialias, fields, spectrum, workers) -> Tile
 
 
 def ocean_from_surface(
-    tile: OceanTile, grid: Grid, surface: TileSurface, *, antialias: bool = True
+    tile: OceanTile, grid: Grid, surface: TileSurface, nodes: TileNodes | None
 ) -> OceanFields:
     """:func:`ocean_on_grid`'s fields from its ``_tile_surface``: on a grid of the
-    tile's cell gathered with J- and foam in one compiled pass (the numpy bits), on any
-    other sampled."""
+    tile's cell (``nodes``, its :func:`grid_nodes`) gathered with J- and foam in one
+    compiled pass (the numpy bits), on any other (``nodes`` None) sampled."""
     p = tile.params
-    nodes = grid_nodes(tile, grid, antialias)
     if nodes is None:
         s = surface
         stack = np.stack([s.height_m, s.dx_m, s.dy_m, s.j_minus()])
