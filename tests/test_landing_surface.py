@@ -90,6 +90,22 @@ def test_cells_alone_have_the_grid_bits(tmp_path, kelvin, swell, cell):
         assert np.abs(waves).max() > 0.1
 
 
+def test_look_back_heights_started_on_expectation_have_the_grid_bits(tmp_path):
+    """The transforms of the look-back's times start as soon as they are expected (before
+    any droplet asks), and give the cells the bits of the whole grid's height."""
+    comp = FrameComputer(scenario(tmp_path))
+    times = [comp.scenario.time.time_s(k) for k in range(-12, 0)]
+    comp.ocean.expect_heights(comp.grid, times)
+    assert len(comp.ocean._pending) > 0
+    rng = np.random.default_rng(3)
+    ny, nx = comp.grid.shape
+    for t in times:
+        rows, cols = rng.integers(0, ny, 300), rng.integers(0, nx, 300)
+        cells = comp.ocean.height_at_cells(comp.grid, t, rows, cols)
+        whole = comp.ocean.height_on_grid(comp.grid, t)
+        np.testing.assert_array_equal(cells.view(np.uint32), whole[rows, cols].view(np.uint32))
+
+
 def test_frame_alone_equals_the_sequential_frame(tmp_path):
     s = scenario(tmp_path)
     seq = FrameComputer(s)

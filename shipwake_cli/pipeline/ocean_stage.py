@@ -188,6 +188,15 @@ class OceanStage:
         """The times :meth:`height_at_cells` will be asked for next, in order: their tile
         transforms are computed a few ahead on a background thread (the same bits)."""
         self._planned = [self._height_key(grid, t) for t in times_s]
+        self._start_ahead(0)
+
+    def _start_ahead(self, first: int) -> None:
+        """Start the planned transforms ``first`` .. ``first + _AHEAD - 1`` not yet had."""
+        for ahead in self._planned[first : first + _AHEAD]:
+            if ahead not in self._heights and ahead not in self._pending:
+                self._pending[ahead] = _prefetcher().submit(
+                    self._height_transform, ahead, 1, None, self._rows_ahead()
+                )
 
     def _height_transform(
         self, key: tuple, workers: int, spectrum=None, rows: np.ndarray | None = None
@@ -205,12 +214,7 @@ class OceanStage:
 
     def _height_tile(self, key: tuple) -> HeightRows:
         if key in self._planned:
-            i = self._planned.index(key)
-            for ahead in self._planned[i : i + _AHEAD]:
-                if ahead not in self._heights and ahead not in self._pending:
-                    self._pending[ahead] = _prefetcher().submit(
-                        self._height_transform, ahead, 1, None, self._rows_ahead()
-                    )
+            self._start_ahead(self._planned.index(key))
         if key not in self._heights:
             pending = self._pending.pop(key, None)
             if pending is not None:
