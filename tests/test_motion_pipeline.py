@@ -260,3 +260,30 @@ def test_motions_started_ahead_are_the_motions_asked(tmp_path: Path):
         assert np.any(v != 0.0)
         np.testing.assert_array_equal(v, va)
         np.testing.assert_array_equal(r, ra)
+
+
+def test_a_steady_ships_blocks_started_ahead_are_the_motions_asked(tmp_path: Path):
+    """A straight track's blocks of frame times started on the motion thread by a frame's
+    look-back are the bits the same stage computes when asked."""
+    data = small_scenario(
+        ships=[
+            {
+                "name": "boat",
+                "type": "speedboat",
+                "track": {"start": [-30, 0], "heading": 0.0, "speed": 6.0},
+            }
+        ]
+    )
+    scenario = load_scenario(write_scenario(tmp_path / "s.yaml", data))
+    times = [k / scenario.time.fps for k in range(-40, 6)]
+    ahead = FrameComputer(scenario).motion
+    ahead.prefetch("boat", times)
+    assert ahead._blocks_ahead  # under way before anything asks
+    asked = FrameComputer(scenario).motion
+    for t in reversed(times):
+        v, r = asked.at("boat", t)
+        va, ra = ahead.at("boat", t)
+        assert np.any(v != 0.0)
+        np.testing.assert_array_equal(v, va)
+        np.testing.assert_array_equal(r, ra)
+    assert not ahead._blocks_ahead  # every block started ahead was used

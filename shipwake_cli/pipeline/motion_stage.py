@@ -82,6 +82,7 @@ class MotionStage:
             name: OrderedDict() for name in self.responses
         }
         self._ahead: dict[tuple[str, float], Future] = {}
+        self._blocks_ahead: dict[tuple[str, int], Future] = {}
         self._pool: ThreadPoolExecutor | None = None
 
     def moves(self, name: str) -> bool:
@@ -113,18 +114,36 @@ class MotionStage:
     def prefetch(self, name: str, times_s: list[float]) -> None:
         """Start the motions at frame times ``times_s`` of a ship whose track turns or changes
         speed on a thread, in order (a steady track's come in cheap blocks when asked)."""
-        if name not in self.responses or self.tracks[name].steady:
+        if name not in self.responses:
+            return
+        if self.tracks[name].steady:
+            blocks = {round(float(t) * self.fps) // BLOCK_NODES for t in times_s}
+            for block in sorted(blocks):
+                self._submit_block(name, block)
             return
         for t in times_s:
             self._submit(name, float(t))
+
+    def _pool_ahead(self) -> ThreadPoolExecutor:
+        if self._pool is None:
+            self._pool = ThreadPoolExecutor(1, thread_name_prefix="shipwake-motion-ahead")
+        return self._pool
+
+    def _submit_block(self, name: str, block: int) -> None:
+        """Compute a steady track's :meth:`_block` on the motion thread unless it is known or
+        under way (its first frame time kept means the whole block is)."""
+        first = block * BLOCK_NODES / self.fps
+        if first in self._values[name] or (name, block) in self._blocks_ahead:
+            return
+        self._blocks_ahead[(name, block)] = self._pool_ahead().submit(
+            self._block_values, name, block
+        )
 
     def _submit(self, name: str, t: float) -> None:
         """Compute the motion at ``t`` on the motion thread unless it is known or under way."""
         if t in self._values[name] or (name, t) in self._ahead:
             return
-        if self._pool is None:
-            self._pool = ThreadPoolExecutor(1, thread_name_prefix="shipwake-motion-ahead")
-        self._ahead[(name, t)] = self._pool.submit(
+        self._ahead[(name, t)] = self._pool_ahead().submit(
             self.responses[name].on_track, self.tracks[name], t
         )
 
@@ -137,20 +156,26 @@ class MotionStage:
             self._submit(name, (node + k) / self.fps)
 
     def _block(self, name: str, block: int) -> None:
-        """The motions at the frame times of ``block`` (:data:`BLOCK_NODES` frames from frame
-        time ``block * BLOCK_NODES / fps``) of a ship at one velocity, in one pass."""
+        """Keep the motions at the frame times of ``block`` (:data:`BLOCK_NODES` frames from
+        frame time ``block * BLOCK_NODES / fps``) of a ship at one velocity."""
+        ahead = self._blocks_ahead.pop((name, block), None)
+        values, rates = self._block_values(name, block) if ahead is None else ahead.result()
+        first = block * BLOCK_NODES
+        memo = self._values[name]
+        for k in range(BLOCK_NODES):
+            self._keep(memo, (first + k) / self.fps, (values[k], rates[k]))
+
+    def _block_values(self, name: str, block: int) -> tuple[np.ndarray, np.ndarray]:
+        """(values, rates) at the frame times of ``block``, (BLOCK_NODES, 6) each, in one pass."""
         track, first = self.tracks[name], block * BLOCK_NODES
         t0 = first / self.fps
         pos = track.position_m(t0)
         coefficients = self.responses[name].coefficients(
             float(track.heading_rad(t0)), float(track.speed_mps(t0))
         )
-        values, rates = response_block(
+        return response_block(
             coefficients, (float(pos[0]), float(pos[1])), t0, 1.0 / self.fps, BLOCK_NODES
         )
-        memo = self._values[name]
-        for k in range(BLOCK_NODES):
-            self._keep(memo, (first + k) / self.fps, (values[k], rates[k]))
 
     @staticmethod
     def _keep(memo: OrderedDict, t: float, found: tuple[np.ndarray, np.ndarray]) -> None:
