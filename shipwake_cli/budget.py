@@ -1,8 +1,8 @@
 """Memory estimate for a run, checked before anything is allocated.
 
 The estimate counts what one frame holds at its peak (the output fields, the
-working arrays of the ocean sampling and the wake splat), the EXR encoder's
-copy when EXR is written, the ocean tile's spectra, and what a single USD
+working arrays of the ocean sampling and the wake splat), the frames waiting
+to be written, the EXR encoder's copy when EXR is written, the ocean tile's spectra, and what a single USD
 stage holds in memory over the frames a run writes (nothing with value clips
 or without USD). It is deliberately on the high side. ``shipwake validate``
 counts every frame of the scenario; ``shipwake run`` only the frames it writes
@@ -24,6 +24,12 @@ BYTES_PER_CELL_PER_FRAME = 140
 
 EXR_BYTES_PER_CELL = 20
 """The EXR encoder's copy of a frame: five float32 channels per cell."""
+
+FRAMES_WAITING = 2
+"""Frames computed and waiting to be written, at most (the frame loop's queue)."""
+
+WAITING_BYTES_PER_CELL = 20
+"""Each waiting frame past the first (which the working bytes include): five float32 channels."""
 
 BYTES_PER_TILE_CELL = 96
 """Bytes per ocean-tile cell: h0, omega, wavenumbers and the transforms' buffers."""
@@ -62,6 +68,7 @@ def estimate(
     """
     usd = USD_BYTES_PER_CELL_PER_FRAME * cells * frames if usd_in_memory else 0
     per_cell = BYTES_PER_CELL_PER_FRAME + extra_per_cell + (EXR_BYTES_PER_CELL if exr else 0)
+    per_cell += WAITING_BYTES_PER_CELL * (FRAMES_WAITING - 1)
     return MemoryEstimate(per_cell * cells, BYTES_PER_TILE_CELL * tile_cells * tile_cells, usd)
 
 

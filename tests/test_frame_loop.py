@@ -9,7 +9,7 @@ import pytest
 
 from shipwake_cli.io.atomic import temp_path_for, temp_tag
 from shipwake_cli.io.manifest import WrittenFile
-from shipwake_cli.pipeline.frame_loop import compute_and_write
+from shipwake_cli.pipeline.frame_loop import WAITING, compute_and_write
 from shipwake_cli.pipeline.timing import StageTimer
 
 
@@ -50,15 +50,15 @@ def run(computer: FakeComputer, writer: FakeWriter, numbers: list[int], **kw) ->
     return [f.frame for f in files]
 
 
-def test_frames_written_in_order_with_one_in_flight():
+def test_frames_written_in_order_with_two_waiting_at_most():
     log: list[tuple[str, int]] = []
     writer = FakeWriter(log)
-    assert run(FakeComputer(log), writer, [3, 4, 5, 6]) == [3, 4, 5, 6]
-    assert [n for kind, n in log if kind == "write"] == [3, 4, 5, 6]
-    for kind, n in log:  # frame n + 2 is never computed before frame n is written
+    assert run(FakeComputer(log), writer, [3, 4, 5, 6, 7]) == [3, 4, 5, 6, 7]
+    assert [n for kind, n in log if kind == "write"] == [3, 4, 5, 6, 7]
+    for kind, n in log:  # frame n + 3 is never computed before frame n is written
         if kind == "compute":
             written = {m for k, m in log[: log.index((kind, n))] if k == "write"}
-            assert all(m in written for m in (3, 4, 5, 6) if m <= n - 2)
+            assert all(m in written for m in range(3, 8) if m <= n - 1 - WAITING)
     assert writer.threads and all(t.startswith("shipwake-writer") for t in writer.threads)
 
 
@@ -86,5 +86,6 @@ def test_progress_after_each_written_frame_and_temp_tag_on_writer_thread():
 
     with temp_tag("run42"):
         run(FakeComputer(log), writer, [1, 2, 3], after_frame=after)
-    assert seen == [(1, 1), (2, 2), (3, 3)]
+    assert [done for done, _ in seen] == [1, 2, 3]
+    assert all(written >= done for done, written in seen)  # called once that frame is written
     assert all(".run42-" in name for name in writer.temp_names)

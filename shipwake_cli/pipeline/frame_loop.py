@@ -1,13 +1,15 @@
 """The frame loop: compute frames in order and hand each to its writers.
 
-Frame k is written on background threads (one per writer) while frame k + 1
-is computed, so encoding (EXR's ZIP, USD crate) overlaps the simulation and
-the writers overlap each other. The encoders
-release the GIL, so on two or more cores the two run at once. At most one
-frame waits to be written, so memory holds two frames, never more. Each
-writer sees the frames in order, from a thread of its own, exactly as before:
-the bytes written do not change. A writer's exception is raised in the caller, after
-the frame being computed alongside has finished.
+Frame k is written on background threads (one per writer) while the next
+frames are computed, so encoding (EXR's ZIP, USD crate) overlaps the
+simulation and the writers overlap each other. The encoders release the GIL,
+so on two or more cores the two run at once. At most :data:`WAITING` frames
+wait to be written (two: a frame that computes quickly and one that writes
+slowly then even out), so memory holds three frames, never more. Each writer
+sees the frames in order, from a thread of its own, exactly as before: the
+bytes written do not change. A writer's exception is raised in the caller,
+after the frame being computed alongside has finished; the frames handed to
+the writers after the one that failed are not written.
 
 The writer stages' seconds (``exr``, ``usd``) are measured on the writer
 thread, so with the overlap the stages add up to more than the wall time.
@@ -17,16 +19,22 @@ Each write runs in a copy of the caller's context, so context variables
 
 from __future__ import annotations
 
+import threading
 import time
+from collections import deque
 from collections.abc import Callable, Iterable
 from concurrent.futures import Future, ThreadPoolExecutor
 from contextvars import copy_context
 
+from shipwake_cli.budget import FRAMES_WAITING
 from shipwake_cli.frame import Frame
 from shipwake_cli.io.manifest import WrittenFile
 from shipwake_cli.io.writers import Writer
 from shipwake_cli.pipeline.compute import FrameComputer
 from shipwake_cli.pipeline.timing import StageTimer
+
+WAITING = FRAMES_WAITING
+"""Frames handed to the writers and not yet written, at most (the memory estimate counts them)."""
 
 WritersOf = Callable[[int], list[Writer]]
 """writers_of(frame_number): the writers that are handed that frame"""
@@ -34,10 +42,16 @@ WritersOf = Callable[[int], list[Writer]]
 Written = tuple[list[WrittenFile], dict[str, float]]
 
 
-def _write_one(frame: Frame, writer: Writer) -> Written:
-    """Hand ``frame`` to one writer (on that writer's thread)."""
+def _write_one(frame: Frame, writer: Writer, failed: threading.Event) -> Written:
+    """Hand ``frame`` to one writer (on that writer's thread), unless a write has failed."""
+    if failed.is_set():
+        return [], {}
     start = time.perf_counter()
-    files = writer.write_frame(frame)
+    try:
+        files = writer.write_frame(frame)
+    except BaseException:
+        failed.set()
+        raise
     return files, {writer.kind: time.perf_counter() - start}
 
 
@@ -61,6 +75,7 @@ def compute_and_write(
     files: list[WrittenFile] = []
     done = 0
     pools: dict[int, ThreadPoolExecutor] = {}
+    failed = threading.Event()
 
     def collect(pending: list[Future[Written]]) -> None:
         nonlocal done
@@ -76,18 +91,18 @@ def compute_and_write(
         out = []
         for k, writer in enumerate(writers):
             pool = pools.setdefault(k, ThreadPoolExecutor(1, thread_name_prefix="shipwake-writer"))
-            out.append(pool.submit(copy_context().run, _write_one, frame, writer))
+            out.append(pool.submit(copy_context().run, _write_one, frame, writer, failed))
         return out
 
-    pending: list[Future[Written]] | None = None
+    pending: deque[list[Future[Written]]] = deque()
     try:
         for number in numbers:
             frame = computer.compute(number)
-            if pending is not None:
-                collect(pending)
-            pending = submit(frame, writers_of(number))
-        if pending is not None:
-            collect(pending)
+            if len(pending) >= WAITING:
+                collect(pending.popleft())
+            pending.append(submit(frame, writers_of(number)))
+        while pending:
+            collect(pending.popleft())
     finally:
         for pool in pools.values():
             pool.shutdown(wait=True)
