@@ -7,6 +7,8 @@ Modules (private to this package; import from ``shipwake_cli.physics.motion``):
 * ``response``: the sum over the sea's modes (:class:`ShipResponse`), the
   attitude and the rigid motion of hull points.
 * ``kernels``: the closed form and the motion coefficients, compiled (numba).
+* ``screening``: the motion coefficients of the modes that can matter, found by
+  bounds without the closed form of the rest (the same bits as every mode's).
 """
 
 from shipwake_cli.physics.motion.rao import (

@@ -2,7 +2,7 @@
 
 :func:`closed_form` is the closed form of one mode, written once: both
 :meth:`~shipwake_cli.physics.motion.rao.ClosedFormRao.transfer` (any waves)
-and :func:`response_coefficients` (the ``C = H A`` of every mode of a sea for
+and :func:`response_coefficients_all` (the ``C = H A`` of every mode of a sea for
 one heading and speed, :class:`~shipwake_cli.physics.motion.ResponseCoefficients`)
 call it. A mode's value is one fixed sequence of float64 operations on its own
 inputs, and every sum over modes runs over fixed blocks of modes in order, so
@@ -248,14 +248,16 @@ def _pool() -> ThreadPoolExecutor:
     return _POOL
 
 
-def response_coefficients(
+def response_coefficients_all(
     arrays: ModeArrays,
     hydro: np.ndarray,
     heading_rad: float,
     speed_mps: float,
     dropped_variance: float,
 ) -> tuple[np.ndarray, ...]:
-    """The kept modes' ``C = H A`` for one heading and speed (see ``ResponseCoefficients``).
+    """The kept modes' ``C = H A`` for one heading and speed (see ``ResponseCoefficients``),
+    from every mode's closed form (:mod:`~shipwake_cli.physics.motion.screening` gives the
+    same from the modes that can matter).
 
     Returns real, imag (6, m), kx, ky, omega, omega_e (m,) of the kept modes:
     those where some motion's ``|C|^2`` exceeds ``dropped_variance`` times that

@@ -206,6 +206,7 @@ class ClosedFormRao:
     ) -> tuple[np.ndarray, ...]:
         """The kept modes' ``H A`` in one compiled pass (``ResponseCoefficients.of``)."""
         from shipwake_cli.physics.motion import kernels as mk
+        from shipwake_cli.physics.motion.screening import response_coefficients
 
         hydro = mk.hydro_vector(self.ship)
-        return mk.response_coefficients(arrays, hydro, heading_rad, speed_mps, dropped_variance)
+        return response_coefficients(arrays, hydro, heading_rad, speed_mps, dropped_variance)
