@@ -2,13 +2,14 @@
 
 The estimate counts what one frame holds at its peak (the output fields, the
 working arrays of the ocean sampling and the wake splat), the frames waiting
-to be written, the EXR encoder's copy when EXR is written, the ocean tile's spectra, and what a single USD
-stage holds in memory over the frames a run writes (nothing with value clips
-or without USD). It is deliberately on the high side. ``shipwake validate``
-counts every frame of the scenario; ``shipwake run`` only the frames it writes
-(``--frames``) and only the formats it writes. ``SHIPWAKE_MEMORY_LIMIT``
-(bytes, or with a KiB/MiB/GiB suffix) replaces the machine's available memory
-as the limit, for farms that give each task a fixed share.
+to be written, the EXR encoder's copy when EXR is written, the ocean tile's
+spectra, and what a single USD stage holds in memory over the frames a run
+writes (nothing with value clips or without USD). It is deliberately on the
+high side. ``shipwake validate`` counts every frame of the scenario;
+``shipwake run`` only the frames it writes (``--frames``) and only the
+formats it writes. ``SHIPWAKE_MEMORY_LIMIT`` (bytes, or with a KiB/MiB/GiB
+suffix) replaces the machine's available memory as the limit, for farms that
+give each task a fixed share.
 """
 
 from __future__ import annotations
