@@ -118,9 +118,20 @@ def test_a_coarse_sea_goes_to_the_full_pass_until_retried(monkeypatch):
     calls = []
     real = screening.screened
     monkeypatch.setattr(screening, "screened", lambda *a: calls.append(1) or real(*a))
-    for k in range(screening.RETRY + 3):
+    for k in range(screening.RETRY + 4):
         screening.response_coefficients(arrays, hydro, 0.01 * k, 5.0, 1e-6)
-    # the first try finds most modes to evaluate; the next RETRY sets skip the bounds
+    # the first set is the full pass's; the second tries the bounds, which leave most
+    # modes to evaluate; the next RETRY sets skip them; then they are tried again
     _, evaluated = real(arrays, hydro, 1.0, 0.0, 5.0, 1e-6)
     assert evaluated > screening.WORTHWHILE * len(arrays)
     assert len(calls) == 2
+
+
+def test_a_sea_with_one_set_makes_no_bounds(monkeypatch):
+    arrays, hydro = _sea("fine", DESTROYER)  # its first set made already
+    screening._HISTORY.pop(arrays, None)
+    screening._TABLES.pop(arrays, None)
+    screening.response_coefficients(arrays, hydro, 0.3, 9.0, 1e-6)
+    assert arrays not in screening._TABLES  # a straight track's one set: the full pass
+    screening.response_coefficients(arrays, hydro, 0.31, 9.0, 1e-6)
+    assert arrays in screening._TABLES  # a turning ship's second: the bounds

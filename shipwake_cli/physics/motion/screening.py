@@ -56,7 +56,7 @@ _ROUNDS = 6
 def _sea_table(arrays) -> np.ndarray:
     """What the bounds read of a sea's modes, for every heading and speed: kx, ky, omega,
     1/k, omega^2 / g, 1/omega (0 where omega is 0) and |A|^2, rows of a (7, n) float64
-    table (kept per sea)."""
+    table (one array: the bounds pass reads it far quicker than seven), kept per sea."""
     found = _TABLES.get(arrays)
     if found is None:
         omega, amp = arrays.omega, arrays.amplitude
@@ -221,14 +221,17 @@ def response_coefficients(
     """:func:`~shipwake_cli.physics.motion.kernels.response_coefficients_all`'s result, the same
     bits, from the modes that can matter (:func:`screened`) where their bounds decide.
 
-    Where a hull's bounds left most of a sea's modes to evaluate the last time they were
-    tried (a long hull on a coarse tile keeps half its modes), the full pass is quicker and
-    is run instead; the bounds are tried again every :data:`RETRY` sets.
+    A sea and hull's first set is the full pass's: a ship at one velocity needs no other,
+    and the bounds' table (as large as seven of the sea's arrays) is made for a turning
+    ship's sets, from its second on. Where a hull's bounds left most of a sea's modes to
+    evaluate the last time they were tried (a long hull on a coarse tile keeps half its
+    modes), the full pass is quicker and is run instead; the bounds are tried again every
+    :data:`RETRY` sets.
     """
     c, s = math.cos(heading_rad), math.sin(heading_rad)
     history = _HISTORY.setdefault(arrays, {})
     key = hydro.tobytes()
-    fraction, since = history.get(key, (0.0, 0))
+    fraction, since = history.get(key, (1.0, RETRY - 1))  # the first: the full pass
     found = None
     if fraction <= WORTHWHILE or since >= RETRY:
         found, evaluated = screened(arrays, hydro, c, s, speed_mps, dropped_variance)
