@@ -44,7 +44,6 @@ from shipwake_cli.physics.motion.kernels import (
     _pool,
     response_coefficients_all,
 )
-from shipwake_cli.physics.threads import in_parallel
 
 _SLACK = 1e-9
 """Relative margin on every bound (each is a few float64 roundings from its exact value)."""
@@ -273,8 +272,9 @@ def screened(arrays, hydro: np.ndarray, c: float, s: float, speed: float, droppe
     coefs, wes, total, count = [], [], np.zeros(6), 0
     for round_ in range(_ROUNDS + 1):
         floor = floor_low if round_ < _ROUNDS else np.zeros(6)
+        blocks = _blocks(n)  # on the motion threads, as the rest of the motion
         index = np.concatenate(
-            in_parallel(lambda b: exceeding(*b, bounds, floor, done), _blocks(n))  # noqa: B023
+            list(_pool().map(lambda b: exceeding(*b, bounds, floor, done), blocks))  # noqa: B023
         )
         if len(index) == 0:
             break
