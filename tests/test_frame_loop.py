@@ -1,4 +1,4 @@
-"""The frame loop writes frames on a background thread: in order, one in flight, errors raised."""
+"""The frame loop writes on background threads: in order, at most two waiting, errors raised."""
 
 from __future__ import annotations
 
@@ -7,9 +7,10 @@ from pathlib import Path
 
 import pytest
 
+from shipwake_cli.budget import FRAMES_WAITING
 from shipwake_cli.io.atomic import temp_path_for, temp_tag
 from shipwake_cli.io.manifest import WrittenFile
-from shipwake_cli.pipeline.frame_loop import WAITING, compute_and_write
+from shipwake_cli.pipeline.frame_loop import compute_and_write
 from shipwake_cli.pipeline.timing import StageTimer
 
 
@@ -58,7 +59,7 @@ def test_frames_written_in_order_with_two_waiting_at_most():
     for kind, n in log:  # frame n + 3 is never computed before frame n is written
         if kind == "compute":
             written = {m for k, m in log[: log.index((kind, n))] if k == "write"}
-            assert all(m in written for m in range(3, 8) if m <= n - 1 - WAITING)
+            assert all(m in written for m in range(3, 8) if m <= n - 1 - FRAMES_WAITING)
     assert writer.threads and all(t.startswith("shipwake-writer") for t in writer.threads)
 
 

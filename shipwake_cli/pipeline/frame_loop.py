@@ -3,9 +3,10 @@
 Frame k is written on background threads (one per writer) while the next
 frames are computed, so encoding (EXR's ZIP, USD crate) overlaps the
 simulation and the writers overlap each other. The encoders release the GIL,
-so on two or more cores the two run at once. At most :data:`WAITING` frames
-wait to be written (two: a frame that computes quickly and one that writes
-slowly then even out), so memory holds three frames, never more. Each writer
+so on two or more cores the two run at once. At most
+``budget.FRAMES_WAITING`` frames wait to be written (two: a frame that
+computes quickly and one that writes slowly then even out; the memory
+estimate counts them), so memory holds three frames, never more. Each writer
 sees the frames in order, from a thread of its own, exactly as before: the
 bytes written do not change. A writer's exception is raised in the caller,
 after the frame being computed alongside has finished; the frames handed to
@@ -32,9 +33,6 @@ from shipwake_cli.io.manifest import WrittenFile
 from shipwake_cli.io.writers import Writer
 from shipwake_cli.pipeline.compute import FrameComputer
 from shipwake_cli.pipeline.timing import StageTimer
-
-WAITING = FRAMES_WAITING
-"""Frames handed to the writers and not yet written, at most (the memory estimate counts them)."""
 
 WritersOf = Callable[[int], list[Writer]]
 """writers_of(frame_number): the writers that are handed that frame"""
@@ -98,7 +96,7 @@ def compute_and_write(
     try:
         for number in numbers:
             frame = computer.compute(number)
-            if len(pending) >= WAITING:
+            if len(pending) >= FRAMES_WAITING:
                 collect(pending.popleft())
             pending.append(submit(frame, writers_of(number)))
         while pending:

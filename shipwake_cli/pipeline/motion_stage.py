@@ -112,8 +112,8 @@ class MotionStage:
         return found
 
     def prefetch(self, name: str, times_s: list[float]) -> None:
-        """Start the motions at frame times ``times_s`` of a ship whose track turns or changes
-        speed on a thread, in order (a steady track's come in cheap blocks when asked)."""
+        """Start the motions at frame times ``times_s`` on the motion thread, in order: a
+        turning or accelerating ship's one by one, a steady track's in its blocks."""
         if name not in self.responses:
             return
         if self.tracks[name].steady:
