@@ -110,6 +110,11 @@ def test_an_undecided_mode_leaves_the_decision_to_the_full_pass():
     assert list(keep) == [0] and real[2, 0] == 2.0 and not decided
     floor_low[:] = 1.5  # now the second is below the floor for certain
     assert screening.kept_in_order(done, slot, coef, np.zeros(2), floor_low, floor_high)[4]
+    coef[1, 4] = np.nan  # a NaN power: not kept, and the full pass decides
+    keep, _, _, _, decided = screening.kept_in_order(
+        done, slot, coef, np.zeros(2), floor_low, floor_high
+    )
+    assert list(keep) == [0] and not decided
 
 
 def test_a_coarse_sea_goes_to_the_full_pass_until_retried(monkeypatch):

@@ -248,6 +248,23 @@ def _pool() -> ThreadPoolExecutor:
     return _POOL
 
 
+def mode_blocks(n: int) -> list[tuple[int, int]]:
+    """(lo, hi) of the blocks of :data:`BLOCK` modes covering ``n``."""
+    return [(lo, min(n, lo + BLOCK)) for lo in range(0, n, BLOCK)]
+
+
+def in_blocks(n: int, run) -> np.ndarray:
+    """``run(lo, hi, sums)`` over :func:`mode_blocks` on the motion threads, each block's
+    sums (6,) added in block order: the same bits on any number of threads."""
+    blocks = mode_blocks(n)
+    sums = np.zeros((len(blocks), 6))
+    list(_pool().map(lambda b: run(*blocks[b], sums[b]), range(len(blocks))))
+    total = np.zeros(6)
+    for b in range(len(blocks)):
+        total += sums[b]
+    return total
+
+
 def response_coefficients_all(
     arrays: ModeArrays,
     hydro: np.ndarray,
@@ -268,16 +285,9 @@ def response_coefficients_all(
     args = (arrays.kx, arrays.ky, arrays.k, arrays.omega, arrays.amplitude, c, s)
     rest = (float(speed_mps), hydro, arrays.draught_means(float(hydro[2])))
     coef, omega_e = np.empty((n, 6), np.complex128), np.empty(n)
-    blocks = [(lo, min(n, lo + BLOCK)) for lo in range(0, n, BLOCK)]
-    totals = np.zeros((len(blocks), 6))
-
-    def run(b: int) -> None:
-        _coefficients(blocks[b][0], blocks[b][1], *args, *rest, coef, omega_e, totals[b])
-
-    list(_pool().map(run, range(len(blocks))))
-    total = np.zeros(6)
-    for b in range(len(blocks)):  # in block order: the same bits on any number of threads
-        total += totals[b]
+    total = in_blocks(
+        n, lambda lo, hi, sums: _coefficients(lo, hi, *args, *rest, coef, omega_e, sums)
+    )
     keep, real, imag, kept_omega_e = _kept(coef, omega_e, dropped_variance * total / max(n, 1))
     return real, imag, arrays.kx[keep], arrays.ky[keep], arrays.omega[keep], kept_omega_e
 

@@ -39,9 +39,10 @@ from numba import njit
 from shipwake_cli.physics.constants import G
 from shipwake_cli.physics.motion.kernels import (
     _JIT,
-    BLOCK,
     _coefficient,
     _pool,
+    in_blocks,
+    mode_blocks,
     response_coefficients_all,
 )
 
@@ -179,7 +180,9 @@ def kept_in_order(done, slot, coef, we, floor_low, floor_high):
         above, below = False, True
         for d in range(6):
             p = coef[i, d].real * coef[i, d].real + coef[i, d].imag * coef[i, d].imag
-            if not (p <= floor_high[d]):  # NaN too: no decision
+            if p != p:  # NaN: the full pass decides
+                decided = False
+            elif p > floor_high[d]:
                 above = True
             if not (p <= floor_low[d]):
                 below = False
@@ -196,22 +199,6 @@ def kept_in_order(done, slot, coef, we, floor_low, floor_high):
             real[d, q] = coef[i, d].real
             imag[d, q] = coef[i, d].imag
     return keep[:m], real, imag, kept_we, decided
-
-
-def _blocks(n: int) -> list[tuple[int, int]]:
-    return [(lo, min(n, lo + BLOCK)) for lo in range(0, n, BLOCK)]
-
-
-def _in_blocks(n: int, run) -> np.ndarray:
-    """``run(lo, hi, sums)`` over blocks of :data:`BLOCK` on the motion threads; the sums (6,)
-    added in block order."""
-    blocks = _blocks(n)
-    sums = np.zeros((len(blocks), 6))
-    list(_pool().map(lambda b: run(*blocks[b], sums[b]), range(len(blocks))))
-    total = np.zeros(6)
-    for b in range(len(blocks)):
-        total += sums[b]
-    return total
 
 
 def response_coefficients(
@@ -260,7 +247,7 @@ def screened(arrays, hydro: np.ndarray, c: float, s: float, speed: float, droppe
         return None, 0
     mean = arrays.draught_means(float(hydro[2]))
     bounds, table = np.empty((6, n)), _sea_table(arrays)
-    bound_sum = _in_blocks(
+    bound_sum = in_blocks(
         n, lambda lo, hi, out: bounds_into(lo, hi, table, mean, c, s, speed, hydro, bounds, out)
     )
     modes = (arrays.kx, arrays.ky, arrays.k, arrays.omega, arrays.amplitude, c, s)
@@ -272,14 +259,14 @@ def screened(arrays, hydro: np.ndarray, c: float, s: float, speed: float, droppe
     coefs, wes, total, count = [], [], np.zeros(6), 0
     for round_ in range(_ROUNDS + 1):
         floor = floor_low if round_ < _ROUNDS else np.zeros(6)
-        blocks = _blocks(n)  # on the motion threads, as the rest of the motion
+        blocks = mode_blocks(n)  # on the motion threads, as the rest of the motion
         index = np.concatenate(
             list(_pool().map(lambda b: exceeding(*b, bounds, floor, done), blocks))  # noqa: B023
         )
         if len(index) == 0:
             break
         coef, we = np.empty((len(index), 6), np.complex128), np.empty(len(index))
-        total += _in_blocks(
+        total += in_blocks(
             len(index),
             lambda lo, hi, out: coefficients_at(index, lo, hi, *modes, *rest, coef, we, out),  # noqa: B023
         )
@@ -288,9 +275,9 @@ def screened(arrays, hydro: np.ndarray, c: float, s: float, speed: float, droppe
         wes.append(we)
         count += len(index)
         floor_low = total * scale * (1.0 - margin)
-    if count == 0:
-        return None, 0
-    left = _in_blocks(n, lambda lo, hi, out: bounds_left(lo, hi, bounds, done, out))
+    if count == 0 or not np.all(np.isfinite(total)):  # a NaN or inf sum: the full pass decides
+        return None, count
+    left = in_blocks(n, lambda lo, hi, out: bounds_left(lo, hi, bounds, done, out))
     floor_high = (total + left) * scale * (1.0 + margin)
     keep, real, imag, omega_e, decided = kept_in_order(
         done, slot, np.concatenate(coefs), np.concatenate(wes), floor_low, floor_high
