@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from shipwake_cli.physics.constants import KELVIN_CUSP_THETA_DEG, KELVIN_HALF_ANGLE_DEG, G
+from shipwake_cli.physics.interp import interp_rows
 from shipwake_cli.physics.track import Track
 
 THETA_CUSP = np.deg2rad(KELVIN_CUSP_THETA_DEG)
@@ -111,10 +112,10 @@ def emitted_points_m(
     keeps the heading it was emitted with.
     """
     c = np.cos(theta)
-    pos, sigma = table.at(0.5 * path_m * c)
+    px, py, sigma = table.at(0.5 * path_m * c)
     reach = 0.25 * path_m * c * c
-    x = pos[..., 0] + offset_m * np.cos(sigma) + reach * np.cos(sigma + theta)
-    y = pos[..., 1] + offset_m * np.sin(sigma) + reach * np.sin(sigma + theta)
+    x = px + offset_m * np.cos(sigma) + reach * np.cos(sigma + theta)
+    y = py + offset_m * np.sin(sigma) + reach * np.sin(sigma + theta)
     return x, y, sigma
 
 
@@ -192,12 +193,15 @@ class TrackTable:
     position_m: np.ndarray
     heading_rad: np.ndarray
 
-    def at(self, offset_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Position (..., 2) and heading (...) at path offsets (linear between entries)."""
-        d = np.asarray(offset_m, dtype=np.float64)
-        x = np.interp(d, self.offset_m, self.position_m[:, 0])
-        y = np.interp(d, self.offset_m, self.position_m[:, 1])
-        return np.stack([x, y], axis=-1), np.interp(d, self.offset_m, self.heading_rad)
+    def __post_init__(self) -> None:
+        rows = np.stack([self.position_m[:, 0], self.position_m[:, 1], self.heading_rad])
+        object.__setattr__(self, "_rows", np.ascontiguousarray(rows, dtype=np.float64))
+
+    def at(self, offset_m: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """x, y (m) and heading (rad) at path offsets, each of their shape: ``np.interp``
+        of each column (linear between entries), its bits, from one search per offset."""
+        x, y, heading = interp_rows(offset_m, self.offset_m, self._rows)
+        return x, y, heading
 
 
 @dataclass(frozen=True)

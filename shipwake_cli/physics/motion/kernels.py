@@ -12,6 +12,7 @@ the result is the same bits however many threads compute the blocks.
 from __future__ import annotations
 
 import math
+import threading
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -104,19 +105,41 @@ def closed_form(k, omega, cb, sb, we, hydro, depth_m):
 def _closed_form(k, omega, cb, sb, we, hydro, mean):
     """:func:`closed_form` given the wave's :func:`_draught_mean` under the hull, ``mean``
     (the same for every heading and speed)."""
-    length, beam, draft, block = hydro[0], hydro[1], hydro[2], hydro[3]
-    omega_roll, zeta = hydro[4], hydro[5]
     qx, qy = k * cb, k * sb
-    along, along_slope = _box(0.5 * abs(qx) * length)
-    across, across_slope = _box(0.5 * abs(qy) * beam)
+    return _closed_form_of(qx, qy, omega, cb, sb, we, hydro, mean, _spatial(qx, qy, hydro))
+
+
+@njit(**_JIT, inline="always")
+def _spatial(qx, qy, hydro):
+    """The transcendental factors of the wave's shape along and across the hull, of ``|qx|``
+    and ``|qy|`` alone (so the same for ``-q``): sinc and P along, sinc and P across, and
+    the decays ``exp(-|qx| T)``, ``exp(-|qy| T)``."""
+    along, along_slope = _box(0.5 * abs(qx) * hydro[0])
+    across, across_slope = _box(0.5 * abs(qy) * hydro[1])
+    draft = hydro[2]
+    return (
+        along,
+        along_slope,
+        across,
+        across_slope,
+        math.exp(-abs(qx) * draft),
+        math.exp(-abs(qy) * draft),
+    )
+
+
+@njit(**_JIT, inline="always")
+def _closed_form_of(qx, qy, omega, cb, sb, we, hydro, mean, spatial):
+    """:func:`_closed_form` of the wave ``(qx, qy) = k (cb, sb)`` given its :func:`_spatial`."""
+    beam, draft, block = hydro[1], hydro[2], hydro[3]
+    omega_roll, zeta = hydro[4], hydro[5]
+    along, along_slope, across, across_slope, kappa, decay_y = spatial
     osc_r, osc_i = _jmo_oscillator(omega, we, block * beam, draft)
-    kappa = math.exp(-abs(qx) * draft)
     f = kappa * along
     heave = complex(f * osc_r, f * osc_i)
     f = qx * kappa * along_slope
     pitch = complex(f * osc_i, -f * osc_r)  # -i qx kappa P(sigma) E / Q
     r = we / omega_roll
-    slope = qy * math.exp(-abs(qy) * draft) * across_slope * along
+    slope = qy * decay_y * across_slope * along
     dr, di = 1.0 - r * r, -2.0 * zeta * r
     f = slope / (dr * dr + di * di)
     roll = complex(di * f, dr * f)  # i slope / (1 - r^2 - 2 i zeta r)
@@ -148,8 +171,9 @@ def draught_means(k, draft_m, depth_m):
 
 
 @njit(**_JIT, inline="always")
-def _coefficient(j, kx, ky, k, omega, amp, c, s, speed, hydro, mean):
-    """``C_mj = H_m A_j`` of mode j for the heading (cos c, sin s) and speed, and omega_e.
+def _met(j, kx, ky, k, omega, c, s, speed):
+    """How mode j is met on the heading (cos c, sin s) at ``speed``: the (cos, sin) of beta
+    the closed form is asked at, ``|omega_e|``, omega_e, and whether the ship overtakes it.
 
     A wave the ship overtakes (``omega_e < 0``) is asked at ``|omega_e|`` for
     the reversed wave (beta + pi) and its answer conjugated
@@ -159,12 +183,14 @@ def _coefficient(j, kx, ky, k, omega, amp, c, s, speed, hydro, mean):
     cb = (kx[j] * c + ky[j] * s) / kj  # cos(direction - heading)
     sb = (ky[j] * c - kx[j] * s) / kj
     omega_e = omega[j] - speed * (kx[j] * c + ky[j] * s)
-    behind = omega_e < 0.0
-    if behind:
-        h = _closed_form(kj, omega[j], -cb, -sb, -omega_e, hydro, mean[j])
-    else:
-        h = _closed_form(kj, omega[j], cb, sb, omega_e, hydro, mean[j])
-    a = amp[j]
+    if omega_e < 0.0:
+        return -cb, -sb, -omega_e, omega_e, True
+    return cb, sb, omega_e, omega_e, False
+
+
+@njit(**_JIT, inline="always")
+def _times_amplitude(h, a, behind):
+    """``H A`` of the six motions, ``H`` conjugated where the ship overtakes the wave."""
     if behind:
         return (
             h[0].conjugate() * a,
@@ -173,8 +199,16 @@ def _coefficient(j, kx, ky, k, omega, amp, c, s, speed, hydro, mean):
             h[3].conjugate() * a,
             h[4].conjugate() * a,
             h[5].conjugate() * a,
-        ), omega_e
-    return (h[0] * a, h[1] * a, h[2] * a, h[3] * a, h[4] * a, h[5] * a), omega_e
+        )
+    return (h[0] * a, h[1] * a, h[2] * a, h[3] * a, h[4] * a, h[5] * a)
+
+
+@njit(**_JIT, inline="always")
+def _coefficient(j, kx, ky, k, omega, amp, c, s, speed, hydro, mean):
+    """``C_mj = H_m A_j`` of mode j for the heading (cos c, sin s) and speed, and omega_e."""
+    cb, sb, we, omega_e, behind = _met(j, kx, ky, k, omega, c, s, speed)
+    h = _closed_form(k[j], omega[j], cb, sb, we, hydro, mean[j])
+    return _times_amplitude(h, amp[j], behind), omega_e
 
 
 @njit(**_JIT)
@@ -189,6 +223,106 @@ def _coefficients(lo, hi, kx, ky, k, omega, amp, c, s, speed, hydro, mean, coef,
         for m in range(6):
             coef[j, m] = cj[m]
             totals[m] += cj[m].real * cj[m].real + cj[m].imag * cj[m].imag
+
+
+@njit(**_JIT)
+def _paired(lo, hi, partner, kx, ky, k, omega, amp, c, s, speed, hydro, mean, coef, oe):
+    """``coef[j] = C_:j`` and ``oe[j] = omega_e`` of modes lo..hi and of their partners.
+
+    Mode j and its partner ``p = partner[j]`` (the wave ``-k``, :func:`partners`) are
+    computed together by the lower of the two: where the partner's ``|qx|`` and ``|qy|``
+    are the same float64 as j's, it takes j's :func:`_spatial` factors (two sines and
+    cosines and two exponentials: the same inputs, so the same bits) instead of its own.
+    """
+    for j in range(lo, hi):
+        p = partner[j]
+        if 0 <= p < j:
+            continue  # computed with its partner
+        cb, sb, we, oe[j], behind = _met(j, kx, ky, k, omega, c, s, speed)
+        qx, qy = k[j] * cb, k[j] * sb
+        spatial = _spatial(qx, qy, hydro)
+        h = _closed_form_of(qx, qy, omega[j], cb, sb, we, hydro, mean[j], spatial)
+        cj = _times_amplitude(h, amp[j], behind)
+        for m in range(6):
+            coef[j, m] = cj[m]
+        if p < 0:
+            continue
+        cb, sb, we, oe[p], behind = _met(p, kx, ky, k, omega, c, s, speed)
+        px, py = k[p] * cb, k[p] * sb
+        if not (abs(px) == abs(qx) and abs(py) == abs(qy)):
+            spatial = _spatial(px, py, hydro)
+        h = _closed_form_of(px, py, omega[p], cb, sb, we, hydro, mean[p], spatial)
+        cj = _times_amplitude(h, amp[p], behind)
+        for m in range(6):
+            coef[p, m] = cj[m]
+
+
+@njit(**_JIT)
+def _power_sums(lo, hi, coef, totals):
+    """The sums of ``|C|^2`` of modes lo..hi into ``totals`` (6,), in mode order."""
+    for m in range(6):
+        totals[m] = 0.0
+    for j in range(lo, hi):
+        for m in range(6):
+            totals[m] += coef[j, m].real * coef[j, m].real + coef[j, m].imag * coef[j, m].imag
+
+
+def partners(kx: np.ndarray, ky: np.ndarray) -> np.ndarray:
+    """The index of each mode's opposite wave ``(-kx, -ky)``, or -1: an involution
+    (``partners[partners[j]] == j``), found with a hash table of the components' bits.
+
+    kx, ky : (n,) float64; ``0.0`` and ``-0.0`` are the same component, NaN has no opposite.
+    """
+    bits = [np.ascontiguousarray(v + 0.0, np.float64).view(np.uint64) for v in (kx, ky)]
+    return _partners(*bits, np.isnan(kx) | np.isnan(ky))
+
+
+@njit(**_JIT)
+def _partners(bx, by, nan):
+    """:func:`partners` from the components' bits (zeros as +0.0)."""
+    n = bx.shape[0]
+    size = 1
+    while size < 2 * n:
+        size *= 2
+    table = np.full(size, -1, np.int64)
+    found = np.full(n, -1, np.int64)
+    for step in range(2):  # fill the table, then look each mode's opposite up
+        for j in range(n):
+            if nan[j]:
+                continue
+            x, y = bx[j], by[j]
+            if step == 1:
+                x, y = _negated(x), _negated(y)
+            h = _pair_hash(x, y) & np.uint64(size - 1)
+            while table[h] >= 0 and not (bx[table[h]] == x and by[table[h]] == y):
+                h = (h + np.uint64(1)) & np.uint64(size - 1)
+            if step == 0 and table[h] < 0:
+                table[h] = j
+            elif step == 1 and table[h] >= 0 and table[h] != j:
+                found[j] = table[h]
+    out = np.full(n, -1, np.int64)
+    for j in range(n):
+        p = found[j]
+        if p >= 0 and found[p] == j:
+            out[j] = p
+    return out
+
+
+@njit(**_JIT, inline="always")
+def _negated(bits):
+    """The bits of a float64's negation, zero kept as +0.0."""
+    if bits == np.uint64(0):
+        return bits
+    return bits ^ np.uint64(0x8000000000000000)
+
+
+@njit(**_JIT, inline="always")
+def _pair_hash(x, y):
+    """A hash of two 64-bit words (splitmix64's finaliser of their mix)."""
+    h = x * np.uint64(0x9E3779B97F4A7C15) + y
+    h = (h ^ (h >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    h = (h ^ (h >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    return h ^ (h >> np.uint64(31))
 
 
 @njit(**_JIT)
@@ -226,6 +360,20 @@ class ModeArrays:
         self.amplitude = np.ascontiguousarray(modes.amplitude_m, dtype=np.complex128)
         self.depth_m = math.nan if modes.depth_m is None else float(modes.depth_m)
         self._means: dict[float, np.ndarray] = {}
+        self._partner: np.ndarray | None = None
+        self._passes = 0
+
+    def partner_after_first(self) -> np.ndarray | None:
+        """Each mode's opposite wave (:func:`partners`), found once per sea, at its second
+        full pass: a ship at one velocity needs one pass, which the map would not repay
+        (80 to 180 ns a mode to find, 15 to 35 ns a mode saved in each later pass)."""
+        with _PASS_LOCK:
+            self._passes += 1
+            if self._passes < 2:
+                return None
+        if self._partner is None:  # found twice at worst, the same either way
+            self._partner = partners(self.kx, self.ky)
+        return self._partner
 
     def draught_means(self, draft_m: float) -> np.ndarray:
         """Every mode's horizontal particle displacement averaged over a draught (kept)."""
@@ -239,6 +387,7 @@ class ModeArrays:
 
 
 _POOL: ThreadPoolExecutor | None = None
+_PASS_LOCK = threading.Lock()
 
 
 def _pool() -> ThreadPoolExecutor:
@@ -285,9 +434,15 @@ def response_coefficients_all(
     args = (arrays.kx, arrays.ky, arrays.k, arrays.omega, arrays.amplitude, c, s)
     rest = (float(speed_mps), hydro, arrays.draught_means(float(hydro[2])))
     coef, omega_e = np.empty((n, 6), np.complex128), np.empty(n)
-    total = in_blocks(
-        n, lambda lo, hi, sums: _coefficients(lo, hi, *args, *rest, coef, omega_e, sums)
-    )
+    partner = arrays.partner_after_first()
+    if partner is None:
+        total = in_blocks(
+            n, lambda lo, hi, sums: _coefficients(lo, hi, *args, *rest, coef, omega_e, sums)
+        )
+    else:  # each pair of opposite waves together, then the sums in mode order: the same bits
+        blocks = mode_blocks(n)
+        list(_pool().map(lambda b: _paired(*b, partner, *args, *rest, coef, omega_e), blocks))
+        total = in_blocks(n, lambda lo, hi, sums: _power_sums(lo, hi, coef, sums))
     keep, real, imag, kept_omega_e = _kept(coef, omega_e, dropped_variance * total / max(n, 1))
     return real, imag, arrays.kx[keep], arrays.ky[keep], arrays.omega[keep], kept_omega_e
 
