@@ -25,7 +25,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from shipwake_cli.physics.constants import KELVIN_CUSP_THETA_DEG, KELVIN_HALF_ANGLE_DEG, G
-from shipwake_cli.physics.interp import interp_rows
 from shipwake_cli.physics.track import Track
 
 THETA_CUSP = np.deg2rad(KELVIN_CUSP_THETA_DEG)
@@ -200,6 +199,8 @@ class TrackTable:
     def at(self, offset_m: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """x, y (m) and heading (rad) at path offsets, each of their shape: ``np.interp``
         of each column (linear between entries), its bits, from one search per offset."""
+        from shipwake_cli.physics.interp import interp_rows  # compiled: numba on first use
+
         x, y, heading = interp_rows(offset_m, self.offset_m, self._rows)
         return x, y, heading
 
