@@ -1,6 +1,7 @@
 """What ships cost against the same run without them (issue "ships at the cost of the ocean").
 
-    python benchmarks/bench_ships.py [--goal alone|eval|fleet|readme|all] [--repeats 3] [--quick]
+    python benchmarks/bench_ships.py [--goal alone|eval|fleet|readme|turning|all] [--repeats 3]
+                                     [--quick]
 
 Every ratio is the wall time of a whole ``shipwake run`` command, startup
 included, against the same scenario with ``ships: []``, median of
@@ -22,6 +23,11 @@ and one repeat (a smoke test of the benchmark, not a measurement).
   ships 200 m apart in each), frames 1 to 12, 400 m domain (goal: at most 4x).
 * ``readme``: ``shipwake run examples/two_ships.yaml -o OUT`` (goal: 20 s),
   and the same without ships.
+* ``turning`` (not in ``all``): one destroyer on the README's turn (the
+  destroyer's waypoints of ``examples/two_ships.yaml`` moved 250 m west and 100 m
+  north, through the middle of the domain), 24 frames, 200 m domain:
+  a ship with no frame in which its waves stand still, its motion a set of
+  coefficients per frame time.
 """
 
 from __future__ import annotations
@@ -58,6 +64,19 @@ SHIP = """
     type: destroyer
     track: {{start: [{x}, {y}], heading: 0.0, speed: 9.0}}"""
 
+
+TURNING = """
+  - name: d0
+    type: destroyer
+    track:
+      waypoints:
+        - {t: -90.0, x: -694.6, y: -188.9}
+        - {t: -60.0, x: -450.0, y: -346.4}
+        - {t: -30.0, x: -170.9, y: -264.6}
+        - {t: 0.0, x: -50.0, y: 0.0}
+        - {t: 30.0, x: -170.9, y: 264.6}
+        - {t: 60.0, x: -450.0, y: 346.4}"""
+"""The README destroyer's turn (``examples/two_ships.yaml``) moved by (-250, 100) m."""
 
 OPTIONS = {"compression": "zip"}
 """``--compression``: the scenarios' ``outputs.exr.compression``."""
@@ -117,6 +136,13 @@ def goal_fleet(folder: Path, cells: int, repeats: int) -> list[str]:
     bare = write(folder, "fleet0.yaml", scenario_text(400.0, cells, 48, []))
     return paired(folder, "8 destroyers, --frames 1-12", [ship, "--frames", "1-12"],
                   [bare, "--frames", "1-12"], repeats)  # fmt: skip
+
+
+def goal_turning(folder: Path, cells: int, repeats: int) -> list[str]:
+    text = scenario_text(200.0, cells, 24, [])
+    ship = write(folder, "turning.yaml", text.replace("ships: []", "ships:" + TURNING))
+    bare = write(folder, "turning0.yaml", text)
+    return paired(folder, "a turning destroyer, 24 frames", [ship], [bare], repeats)
 
 
 def goal_readme(folder: Path, repeats: int) -> list[str]:
@@ -184,7 +210,7 @@ def goal_eval(cells: int) -> list[str]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument(
-        "--goal", default="all", choices=["alone", "eval", "fleet", "readme", "all"]
+        "--goal", default="all", choices=["alone", "eval", "fleet", "readme", "turning", "all"]
     )
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--quick", action="store_true", help="256^2 cells, one repeat")
@@ -207,6 +233,8 @@ def main() -> None:
             rows += goal_fleet(folder, cells, repeats)
         if args.goal in ("readme", "all"):
             rows += goal_readme(folder, repeats)
+        if args.goal == "turning":
+            rows += goal_turning(folder, cells, repeats)
         if rows:
             print("\n".join(head + rows))
         if args.goal in ("eval", "all"):

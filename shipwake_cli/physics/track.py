@@ -81,6 +81,7 @@ class Track:
     _table_s: np.ndarray = field(init=False, repr=False)
     _linear: np.ndarray = field(init=False, repr=False)
     _steady: bool = field(init=False, repr=False)
+    _compiled: tuple = field(init=False, repr=False)
 
     @classmethod
     def from_waypoints(
@@ -126,6 +127,11 @@ class Track:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "_linear", _linear_segments(self))
+        compiled = tuple(
+            np.ascontiguousarray(a, dtype=np.float64)
+            for a in (self.times_s, self.points_m, self.tangents_mps)
+        )
+        object.__setattr__(self, "_compiled", (*compiled, np.ascontiguousarray(self._linear)))
         moving = bool(np.linalg.norm(self.tangents_mps[0]) > 0.0)
         steady = len(self.times_s) == 2 and self.extend_back and moving and bool(self._linear[0])
         object.__setattr__(self, "_steady", steady)
@@ -178,7 +184,26 @@ class Track:
         return out, before, after
 
     def position_m(self, t_s: np.ndarray | float) -> np.ndarray:
-        """World position at times ``t_s``: (..., 2) metres."""
+        """World position at times ``t_s``: (..., 2) metres (compiled: the bits of
+        :meth:`_position_numpy`)."""
+        return self._curve(t_s, derivative=False)
+
+    def velocity_mps(self, t_s: np.ndarray | float) -> np.ndarray:
+        """World velocity at times ``t_s``: (..., 2) m/s (compiled: the bits of
+        :meth:`_velocity_numpy`)."""
+        return self._curve(t_s, derivative=True)
+
+    def _curve(self, t_s: np.ndarray | float, derivative: bool) -> np.ndarray:
+        from shipwake_cli.physics.track_kernels import curve_into  # numba on first use
+
+        t = np.asarray(t_s, dtype=np.float64)
+        flat = np.ascontiguousarray(t.reshape(-1))
+        out = np.empty((len(flat), 2))
+        curve_into(flat, *self._compiled, self.extend_back, self._steady, derivative, out)
+        return out.reshape((*t.shape, 2))
+
+    def _position_numpy(self, t_s: np.ndarray | float) -> np.ndarray:
+        """:meth:`position_m`'s definition in numpy."""
         t = np.asarray(t_s, dtype=np.float64)
         flat = t.reshape(-1)
         if self._steady:  # one velocity at all times: the line itself, a few operations
@@ -195,8 +220,8 @@ class Track:
         )
         return out.reshape((*t.shape, 2))
 
-    def velocity_mps(self, t_s: np.ndarray | float) -> np.ndarray:
-        """World velocity at times ``t_s``: (..., 2) m/s."""
+    def _velocity_numpy(self, t_s: np.ndarray | float) -> np.ndarray:
+        """:meth:`velocity_mps`'s definition in numpy."""
         t = np.asarray(t_s, dtype=np.float64)
         flat = t.reshape(-1)
         if self._steady:
@@ -207,8 +232,13 @@ class Track:
         return out.reshape((*t.shape, 2))
 
     def speed_mps(self, t_s: np.ndarray | float) -> np.ndarray:
-        """Speed over ground at times ``t_s``, m/s."""
-        return np.linalg.norm(self.velocity_mps(t_s), axis=-1)
+        """Speed over ground at times ``t_s``, m/s (``np.linalg.norm`` of the velocity's bits)."""
+        from shipwake_cli.physics.track_kernels import speeds_into
+
+        v = self.velocity_mps(t_s)
+        out = np.empty(v.shape[:-1])
+        speeds_into(v.reshape(-1, 2), out.reshape(-1))
+        return out if out.ndim else out[()]  # a float64 scalar for one time, as numpy's
 
     def heading_rad(self, t_s: np.ndarray | float) -> np.ndarray:
         """Heading (direction of travel, counter-clockwise from +x) at ``t_s``, radians.
