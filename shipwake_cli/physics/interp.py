@@ -56,27 +56,40 @@ def _interp_into(x, xp, fp, out):
 
 @njit(**_JIT, inline="always")
 def _interval(v, xp, guess):
-    """-1 below xp[0], len(xp) above xp[-1], else the last j with xp[j] <= v."""
+    """-1 below xp[0], len(xp) above xp[-1], else the last j with xp[j] <= v: galloping
+    from the previous point's interval (neighbouring points lie in near intervals), then
+    bisection of the bracket. The interval is unique, however it is found."""
     size = xp.shape[0]
     if v > xp[size - 1]:
         return size
     if v < xp[0]:
         return -1
-    if 0 <= guess < size - 1 and xp[guess] <= v < xp[guess + 1]:
-        return guess
-    lo, hi = 0, size
-    while lo < hi:
-        mid = lo + ((hi - lo) >> 1)
-        if v >= xp[mid]:
-            lo = mid + 1
+    j = min(max(guess, 0), size - 2)
+    if xp[j] <= v:  # the answer is at j or above: gallop up
+        lo, step = j, 1
+        while lo + step < size and xp[lo + step] <= v:
+            lo += step
+            step *= 2
+        hi = min(lo + step, size)  # xp[lo] <= v < xp[hi] (or hi = size)
+    else:  # below j: gallop down
+        hi, step = j, 1
+        while hi - step > 0 and xp[hi - step] > v:
+            hi -= step
+            step *= 2
+        lo = max(hi - step, 0)  # xp[lo] <= v < xp[hi]
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        if xp[mid] <= v:
+            lo = mid
         else:
             hi = mid
-    return lo - 1
+    return lo
 
 
 @njit(**_JIT, inline="always")
 def _between(v, xp, f, j, size):
-    """numpy's value at v of the table f on interval j (:func:`_interval`)."""
+    """numpy's value at v of the table f on interval j (:func:`_interval`); the slope is
+    numpy's quotient (which it computes ahead for large inputs, the same bits)."""
     if j == -1:
         return f[0]
     if j >= size - 1:
