@@ -125,8 +125,15 @@ class MotionStage:
             self._submit(name, float(t))
 
     def _pool_ahead(self) -> ThreadPoolExecutor:
+        """The threads the motions ahead are computed on: one per core, each a whole set
+        of coefficients at a time (:data:`~shipwake_cli.physics.motion.kernels.SETS_PREFIX`:
+        no set waits for another's blocks, and none leaves a core idle while its last
+        blocks or its selection of the kept modes run alone)."""
         if self._pool is None:
-            self._pool = ThreadPoolExecutor(1, thread_name_prefix="shipwake-motion-ahead")
+            from shipwake_cli.physics.motion.kernels import SETS_PREFIX
+            from shipwake_cli.physics.threads import usable_cores
+
+            self._pool = ThreadPoolExecutor(usable_cores(), thread_name_prefix=SETS_PREFIX)
         return self._pool
 
     def _submit_block(self, name: str, block: int) -> None:

@@ -13,7 +13,9 @@ from __future__ import annotations
 
 import math
 import threading
+from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
+from contextlib import contextmanager
 
 import numpy as np
 from numba import njit
@@ -390,11 +392,56 @@ _POOL: ThreadPoolExecutor | None = None
 _PASS_LOCK = threading.Lock()
 
 
+SETS_PREFIX = "shipwake-motion-sets"
+"""Threads that each compute whole sets of coefficients (a turning ship's frame times, side
+by side): their passes run on the calling thread, block after block, not on the pool."""
+
+
 def _pool() -> ThreadPoolExecutor:
     global _POOL
     if _POOL is None:
         _POOL = ThreadPoolExecutor(usable_cores(), thread_name_prefix="shipwake-motion")
     return _POOL
+
+
+SIDE_BY_SIDE_MODES = 2**20
+"""Seas of at most this many modes (a 1024^2 tile's) have their sets computed side by side on
+the sets' threads; each set in flight holds up to about 100 bytes a mode (100 MB here: a
+turning destroyer on the 1024^2 tile peaked 53 MB higher for 10 % less time). A larger sea's
+sets take turns, each with its blocks on the motion threads, so that its memory stays that
+of one set."""
+
+_TURNS = threading.Lock()
+_ON_POOL = threading.local()
+
+
+def _own_thread() -> bool:
+    """Whether this thread runs its blocks itself (a sets' thread, not taking a turn)."""
+    sets = threading.current_thread().name.startswith(SETS_PREFIX)
+    return sets and not getattr(_ON_POOL, "on", False)
+
+
+@contextmanager
+def set_turn(modes: int) -> Iterator[None]:
+    """Around one set of coefficients: a sea of more than :data:`SIDE_BY_SIDE_MODES` modes
+    waits its turn (whichever thread asks) and spreads its blocks on the pool."""
+    if modes <= SIDE_BY_SIDE_MODES:
+        yield
+        return
+    with _TURNS:
+        _ON_POOL.on = True
+        try:
+            yield
+        finally:
+            _ON_POOL.on = False
+
+
+def on_blocks(fn, items: list) -> list:
+    """``[fn(x) for x in items]`` on the motion threads, or one after the other on a
+    :data:`SETS_PREFIX` thread (each item's result is its own, so the same bits)."""
+    if _own_thread():
+        return [fn(x) for x in items]
+    return list(_pool().map(fn, items))
 
 
 def mode_blocks(n: int) -> list[tuple[int, int]]:
@@ -407,7 +454,7 @@ def in_blocks(n: int, run) -> np.ndarray:
     sums (6,) added in block order: the same bits on any number of threads."""
     blocks = mode_blocks(n)
     sums = np.zeros((len(blocks), 6))
-    list(_pool().map(lambda b: run(*blocks[b], sums[b]), range(len(blocks))))
+    on_blocks(lambda b: run(*blocks[b], sums[b]), list(range(len(blocks))))
     total = np.zeros(6)
     for b in range(len(blocks)):
         total += sums[b]
@@ -441,7 +488,7 @@ def response_coefficients_all(
         )
     else:  # each pair of opposite waves together, then the sums in mode order: the same bits
         blocks = mode_blocks(n)
-        list(_pool().map(lambda b: _paired(*b, partner, *args, *rest, coef, omega_e), blocks))
+        on_blocks(lambda b: _paired(*b, partner, *args, *rest, coef, omega_e), blocks)
         total = in_blocks(n, lambda lo, hi, sums: _power_sums(lo, hi, coef, sums))
     keep, real, imag, kept_omega_e = _kept(coef, omega_e, dropped_variance * total / max(n, 1))
     return real, imag, arrays.kx[keep], arrays.ky[keep], arrays.omega[keep], kept_omega_e

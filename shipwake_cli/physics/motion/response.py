@@ -31,6 +31,7 @@ from __future__ import annotations
 import math
 import threading
 from collections.abc import Callable
+from concurrent.futures import Future
 from dataclasses import dataclass
 
 import numpy as np
@@ -189,9 +190,13 @@ class SeaCoefficients:
         self.keep = keep
         self._arrays: object | None = None
         self._cache: dict[tuple, ResponseCoefficients] = {}
-        self._lock = threading.Lock()  # ships' motions may be computed ahead on a thread
+        self._pending: dict[tuple, Future] = {}
+        self._lock = threading.Lock()  # ships' motions may be computed ahead on threads
 
     def get(self, rao: RaoModel, heading_rad: float, speed_mps: float) -> ResponseCoefficients:
+        """The set of ``(rao, heading, speed)``, computed once: a thread asking for a set
+        another is computing waits for it (a steady ship's blocks of frame times ask for
+        the same set on several threads at once)."""
         key = (rao, float(heading_rad), float(speed_mps))
         with self._lock:
             found = self._cache.get(key)
@@ -199,8 +204,23 @@ class SeaCoefficients:
                 from shipwake_cli.physics.motion.kernels import ModeArrays
 
                 self._arrays = ModeArrays(self.modes)
-        if found is None:  # computed outside the lock (the same bits whoever computes it)
-            found = ResponseCoefficients.of(rao, self.modes, key[1], key[2], arrays=self._arrays)
+            pending = None if found is not None else self._pending.get(key)
+            mine = found is None and pending is None
+            if mine:
+                pending = self._pending[key] = Future()
+        if mine:  # computed outside the lock (the same bits whoever computes it)
+            try:
+                arrays = self._arrays
+                found = ResponseCoefficients.of(rao, self.modes, key[1], key[2], arrays=arrays)
+                pending.set_result(found)
+            except BaseException as error:
+                pending.set_exception(error)
+                raise
+            finally:
+                with self._lock:
+                    self._pending.pop(key, None)
+        elif found is None:
+            found = pending.result()
         with self._lock:
             self._cache.pop(key, None)
             self._cache[key] = found

@@ -40,10 +40,11 @@ from shipwake_cli.physics.constants import G
 from shipwake_cli.physics.motion.kernels import (
     _JIT,
     _coefficient,
-    _pool,
     in_blocks,
     mode_blocks,
+    on_blocks,
     response_coefficients_all,
+    set_turn,
 )
 
 _SLACK = 1e-9
@@ -212,8 +213,17 @@ def response_coefficients(
     ship's sets, from its second on. Where a hull's bounds left most of a sea's modes to
     evaluate the last time they were tried (a long hull on a coarse tile keeps half its
     modes), the full pass is quicker and is run instead; the bounds are tried again every
-    :data:`RETRY` sets.
+    :data:`RETRY` sets. On the motion stage's sets' threads a sea larger than
+    :data:`~shipwake_cli.physics.motion.kernels.SIDE_BY_SIDE_MODES` takes turns
+    (:func:`~shipwake_cli.physics.motion.kernels.set_turn`).
     """
+    with set_turn(len(arrays)):
+        return _response_coefficients(arrays, hydro, heading_rad, speed_mps, dropped_variance)
+
+
+def _response_coefficients(
+    arrays, hydro: np.ndarray, heading_rad: float, speed_mps: float, dropped_variance: float
+) -> tuple[np.ndarray, ...]:
     c, s = math.cos(heading_rad), math.sin(heading_rad)
     history = _HISTORY.setdefault(arrays, {})
     key = hydro.tobytes()
@@ -261,7 +271,7 @@ def screened(arrays, hydro: np.ndarray, c: float, s: float, speed: float, droppe
         floor = floor_low if round_ < _ROUNDS else np.zeros(6)
         blocks = mode_blocks(n)  # on the motion threads, as the rest of the motion
         index = np.concatenate(
-            list(_pool().map(lambda b: exceeding(*b, bounds, floor, done), blocks))  # noqa: B023
+            on_blocks(lambda b: exceeding(*b, bounds, floor, done), blocks)  # noqa: B023
         )
         if len(index) == 0:
             break
