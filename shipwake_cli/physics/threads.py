@@ -23,6 +23,11 @@ R = TypeVar("R")
 _THREADS: ThreadPoolExecutor | None = None
 _THREAD_PREFIX = "shipwake-splat"
 
+MOTION_SETS_PREFIX = "shipwake-motion-sets"
+"""Threads that each compute whole sets of motion coefficients (a turning ship's frame
+times, side by side): their passes over the modes run on the calling thread, block after
+block (:mod:`shipwake_cli.physics.motion.kernels`)."""
+
 
 def usable_cores() -> int:
     """The cores this process may run on (its CPU affinity where the system has one), >= 1."""

@@ -28,6 +28,7 @@ from shipwake_cli.physics.motion import (
     response_block,
 )
 from shipwake_cli.physics.ocean import OceanTile, WaveModes, concat, tile_modes
+from shipwake_cli.physics.threads import MOTION_SETS_PREFIX, usable_cores
 from shipwake_cli.physics.track import Track
 from shipwake_cli.pipeline.params import physics_params
 from shipwake_cli.scenario.model import Scenario, ShipSpec
@@ -126,14 +127,12 @@ class MotionStage:
 
     def _pool_ahead(self) -> ThreadPoolExecutor:
         """The threads the motions ahead are computed on: one per core, each a whole set
-        of coefficients at a time (:data:`~shipwake_cli.physics.motion.kernels.SETS_PREFIX`:
+        of coefficients at a time (:data:`~shipwake_cli.physics.threads.MOTION_SETS_PREFIX`:
         no set waits for another's blocks, and none leaves a core idle while its last
         blocks or its selection of the kept modes run alone)."""
         if self._pool is None:
-            from shipwake_cli.physics.motion.kernels import SETS_PREFIX
-            from shipwake_cli.physics.threads import usable_cores
-
-            self._pool = ThreadPoolExecutor(usable_cores(), thread_name_prefix=SETS_PREFIX)
+            prefix = MOTION_SETS_PREFIX
+            self._pool = ThreadPoolExecutor(usable_cores(), thread_name_prefix=prefix)
         return self._pool
 
     def _submit_block(self, name: str, block: int) -> None:

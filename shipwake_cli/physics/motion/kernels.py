@@ -22,7 +22,7 @@ from numba import njit
 
 from shipwake_cli.physics.constants import G
 from shipwake_cli.physics.sincos import sin_cos
-from shipwake_cli.physics.threads import usable_cores
+from shipwake_cli.physics.threads import MOTION_SETS_PREFIX, usable_cores
 
 _JIT = {"cache": True, "nogil": True, "error_model": "numpy"}
 
@@ -392,9 +392,9 @@ _POOL: ThreadPoolExecutor | None = None
 _PASS_LOCK = threading.Lock()
 
 
-SETS_PREFIX = "shipwake-motion-sets"
-"""Threads that each compute whole sets of coefficients (a turning ship's frame times, side
-by side): their passes run on the calling thread, block after block, not on the pool."""
+SETS_PREFIX = MOTION_SETS_PREFIX
+"""Threads that each compute whole sets of coefficients: their passes run on the calling
+thread, block after block, not on the pool."""
 
 
 def _pool() -> ThreadPoolExecutor:
