@@ -1,7 +1,7 @@
 """Sets of motion coefficients computed side by side on threads: the same bits, each once.
 
 The motion stage computes a turning ship's sets (one per frame time) on
-``SETS_PREFIX`` threads, one set per thread, its blocks of modes one after the
+``MOTION_SETS_PREFIX`` threads, one set per thread, its blocks of modes one after the
 other; a sea larger than ``SIDE_BY_SIDE_MODES`` takes turns with its blocks
 on the pool; a set several threads ask for at once is computed once.
 """
@@ -17,6 +17,7 @@ import numpy as np
 from shipwake_cli.physics.motion import ClosedFormRao, SeaCoefficients, ShipHydro
 from shipwake_cli.physics.motion import kernels as mk
 from shipwake_cli.physics.ocean import OceanParams, OceanTile, tile_modes
+from shipwake_cli.physics.threads import MOTION_SETS_PREFIX
 
 DESTROYER = ShipHydro(155.0, 18.0, 9.3, block_coefficient=0.5, gm_m=1.5)
 
@@ -31,7 +32,7 @@ def _bits(sets) -> list[bytes]:
 
 
 def _on_sets_threads(fn, count: int) -> list:
-    with ThreadPoolExecutor(2, thread_name_prefix=mk.SETS_PREFIX) as pool:
+    with ThreadPoolExecutor(2, thread_name_prefix=MOTION_SETS_PREFIX) as pool:
         return list(pool.map(fn, range(count)))
 
 
@@ -41,7 +42,7 @@ def test_sets_on_their_own_threads_are_the_pools_bits(monkeypatch):
     want = [_bits(mk.response_coefficients_all(arrays, hydro, h, u, 1e-6)) for h, u in cases]
 
     def one(i: int):
-        assert threading.current_thread().name.startswith(mk.SETS_PREFIX)
+        assert threading.current_thread().name.startswith(MOTION_SETS_PREFIX)
         return _bits(mk.response_coefficients_all(arrays, hydro, *cases[i], 1e-6))
 
     assert _on_sets_threads(one, len(cases)) == want  # each set's blocks in its own thread

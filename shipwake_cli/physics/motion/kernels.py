@@ -392,11 +392,6 @@ _POOL: ThreadPoolExecutor | None = None
 _PASS_LOCK = threading.Lock()
 
 
-SETS_PREFIX = MOTION_SETS_PREFIX
-"""Threads that each compute whole sets of coefficients: their passes run on the calling
-thread, block after block, not on the pool."""
-
-
 def _pool() -> ThreadPoolExecutor:
     global _POOL
     if _POOL is None:
@@ -417,7 +412,7 @@ _ON_POOL = threading.local()
 
 def _own_thread() -> bool:
     """Whether this thread runs its blocks itself (a sets' thread, not taking a turn)."""
-    sets = threading.current_thread().name.startswith(SETS_PREFIX)
+    sets = threading.current_thread().name.startswith(MOTION_SETS_PREFIX)
     return sets and not getattr(_ON_POOL, "on", False)
 
 
@@ -437,8 +432,9 @@ def set_turn(modes: int) -> Iterator[None]:
 
 
 def on_blocks(fn, items: list) -> list:
-    """``[fn(x) for x in items]`` on the motion threads, or one after the other on a
-    :data:`SETS_PREFIX` thread (each item's result is its own, so the same bits)."""
+    """``[fn(x) for x in items]`` on the motion threads, or one after the other on a sets'
+    thread (:data:`~shipwake_cli.physics.threads.MOTION_SETS_PREFIX`; each item's result
+    is its own, so the same bits)."""
     if _own_thread():
         return [fn(x) for x in items]
     return list(_pool().map(fn, items))
