@@ -19,10 +19,13 @@ from collections.abc import Sequence
 from types import FrameType
 
 from shipwake_cli import __version__, faults
-from shipwake_cli.cli import commands
 from shipwake_cli.cli.console import Console
 from shipwake_cli.errors import RunError, ScenarioError, Terminated, UsageError
 from shipwake_cli.io.atomic import remove_live_temps
+from shipwake_cli.pipeline.allocator import collector_paused
+
+with collector_paused():  # the commands' imports: numpy, scipy, numba, the library
+    from shipwake_cli.cli import commands
 
 EXIT_OK = 0
 EXIT_FAILURE = 1

@@ -1,4 +1,5 @@
-"""The C allocator's thresholds for a run: per-frame arrays reuse freed memory.
+"""A run's memory: the C allocator's thresholds, so per-frame arrays reuse freed memory,
+and Python's cyclic collector paused while a run sets up.
 
 A frame allocates and frees a few dozen arrays of 4 to 30 MB. glibc's malloc
 hands blocks that large to ``mmap`` and gives them back with ``munmap``, and
@@ -15,6 +16,9 @@ from __future__ import annotations
 
 import ctypes
 import ctypes.util
+import gc
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 
 _M_TRIM_THRESHOLD = -1
 _M_TOP_PAD = -2
@@ -43,3 +47,51 @@ def reuse_freed_memory() -> bool:
     ok = mallopt(_M_TOP_PAD, TOP_PAD_BYTES) == 1 and ok
     _DONE = ok
     return ok
+
+
+@contextmanager
+def collector_paused() -> Iterator[None]:
+    """Python's cyclic collector off inside; on leaving, the objects made so far frozen
+    (never scanned again: :func:`gc.freeze`) and the collector as it was.
+
+    For what a process makes once and keeps, such as the modules it imports: the
+    imports of numpy, scipy, numba and the library make about a million objects and
+    no garbage, and the collector scans them over and over (0.09 s of the command's
+    start, on its one busy core).
+    """
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        gc.freeze()
+        if was_enabled:
+            gc.enable()
+
+
+@contextmanager
+def run_memory() -> Iterator[Callable[[], None]]:
+    """The memory of a run: :func:`reuse_freed_memory`, and the cyclic collector paused
+    while the run sets up (its compiled kernels loaded, tile and tracks built: 0.1 s of
+    collections finding nothing), until it calls the function this yields. The objects
+    made so far are then frozen, and unfrozen when the run leaves, so a process that
+    runs again collects them as usual. Process-wide, as the collector is.
+    """
+    reuse_freed_memory()
+    was_enabled = gc.isenabled()
+    gc.disable()
+    paused = True
+
+    def set_up() -> None:
+        nonlocal paused
+        if paused:
+            paused = False
+            gc.freeze()
+            if was_enabled:
+                gc.enable()
+
+    try:
+        yield set_up
+    finally:
+        set_up()
+        gc.unfreeze()

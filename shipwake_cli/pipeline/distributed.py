@@ -41,7 +41,7 @@ from shipwake_cli.io.atomic import remove_tagged_temps, temp_tag
 from shipwake_cli.io.context import RunContext
 from shipwake_cli.io.manifest import WrittenFile
 from shipwake_cli.io.writers import Writer, enabled_writers
-from shipwake_cli.pipeline.allocator import reuse_freed_memory
+from shipwake_cli.pipeline.allocator import run_memory
 from shipwake_cli.pipeline.compute import FrameComputer
 from shipwake_cli.pipeline.frame_loop import compute_and_write
 from shipwake_cli.pipeline.frames import split_chunks
@@ -128,13 +128,13 @@ def _fault_hook() -> None:
 
 def run_chunk(task: ChunkTask) -> ChunkResult:
     """Compute the chunk's frames and write their per-frame files (runs in a worker)."""
-    reuse_freed_memory()
     timer = StageTimer()
-    with temp_tag(task.tag):
+    with temp_tag(task.tag), run_memory() as set_up:
         computer = FrameComputer(task.scenario, timer, _fft_workers(task))
         hulls = writer_hulls(task.scenario)
         ctx = RunContext(task.scenario, Path(task.outdir), task.frames, hulls=hulls, task=True)
         writers = enabled_writers(ctx)
+        set_up()
 
         def writers_of(number: int) -> list[Writer]:
             return [w for w in writers if number in task.write.get(w.kind, ())]

@@ -22,7 +22,7 @@ from shipwake_cli.io.manifest import (
     write_manifest,
 )
 from shipwake_cli.io.writers import Writer, enabled_writers, reads_frames, shared_files
-from shipwake_cli.pipeline.allocator import reuse_freed_memory
+from shipwake_cli.pipeline.allocator import run_memory
 from shipwake_cli.pipeline.compute import FrameComputer, simulated_parts
 from shipwake_cli.pipeline.frame_loop import compute_and_write
 from shipwake_cli.pipeline.motion_stage import scenario_ship_states
@@ -133,9 +133,6 @@ def writes_frame(plan: RunPlan, writer: Writer, number: int) -> bool:
 
 def execute(plan: RunPlan, progress: Progress | None = None) -> RunReport:
     """Compute and write the planned frames; then the writers' final files and the manifest."""
-    reuse_freed_memory()
-    timer = StageTimer()
-    computer = FrameComputer(plan.scenario, timer)
     total = len(plan.compute)
 
     def writers_of(number: int) -> list[Writer]:
@@ -145,7 +142,13 @@ def execute(plan: RunPlan, progress: Progress | None = None) -> RunReport:
         if progress is not None:
             progress(done, total)
 
-    files = compute_and_write(computer, plan.compute, writers_of, timer, after_frame=after_frame)
+    timer = StageTimer()
+    with run_memory() as set_up:
+        computer = FrameComputer(plan.scenario, timer)
+        set_up()
+        files = compute_and_write(
+            computer, plan.compute, writers_of, timer, after_frame=after_frame
+        )
     return finish_run(plan, files, timer)
 
 

@@ -1,0 +1,72 @@
+"""A run pauses Python's cyclic collector while it sets up, and leaves it as it was."""
+
+from __future__ import annotations
+
+import gc
+
+import pytest
+
+from shipwake_cli.pipeline.allocator import collector_paused, run_memory
+
+
+@pytest.fixture
+def collector():
+    was = gc.isenabled()
+    gc.enable()
+    yield
+    gc.unfreeze()
+    (gc.enable if was else gc.disable)()
+
+
+class _Node:
+    def __init__(self) -> None:
+        self.me = self  # a reference cycle: only the cyclic collector frees it
+
+
+def test_collector_paused_freezes_what_was_made_and_restores_the_collector(collector):
+    frozen = gc.get_freeze_count()
+    with collector_paused():
+        assert not gc.isenabled()
+        kept = [_Node() for _ in range(100)]
+    assert gc.isenabled()
+    assert gc.get_freeze_count() >= frozen + len(kept)
+    gc.disable()
+    with collector_paused():
+        pass
+    assert not gc.isenabled()  # as it was
+
+
+def test_run_memory_pauses_until_set_up_then_unfreezes_on_leaving(collector):
+    with run_memory() as set_up:
+        assert not gc.isenabled()
+        made = [_Node() for _ in range(50)]
+        set_up()
+        assert gc.isenabled()
+        assert gc.get_freeze_count() >= len(made)
+        set_up()  # a second call changes nothing
+        assert gc.isenabled()
+    assert gc.get_freeze_count() == 0
+    del made
+    assert gc.collect() >= 50  # the run's cycles are collected again
+
+
+def test_run_memory_restores_the_collector_when_the_run_fails_in_set_up(collector):
+    with pytest.raises(RuntimeError), run_memory():
+        raise RuntimeError("set-up failed")
+    assert gc.isenabled()
+    assert gc.get_freeze_count() == 0
+
+
+def test_a_run_leaves_the_collector_on_and_nothing_frozen(collector, tmp_path):
+    from shipwake_cli.cli.app import main
+
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(
+        "version: 1\ntime: {fps: 24, frames: 2}\n"
+        "domain: {size: [40.0, 40.0], cell: 2.0}\n"
+        "ocean: {tile_size: 40.0, tile_cells: 16}\nships: []\n"
+        "outputs: {usd: {enabled: false}}\n"
+    )
+    assert main(["run", str(scenario), "-o", str(tmp_path / "out"), "-q"]) == 0
+    assert gc.isenabled()
+    assert gc.get_freeze_count() == 0
