@@ -71,6 +71,7 @@ import numpy as np
 import scipy.fft
 
 from shipwake_cli.physics.ocean import spectra as spectra
+from shipwake_cli.physics.ocean import time_spectrum
 from shipwake_cli.physics.ocean.height_rows import HeightRows, column_pass
 from shipwake_cli.physics.ocean.modehash import mode_gaussians
 from shipwake_cli.physics.ocean.surface import normals_from_tangents
@@ -82,7 +83,6 @@ FOAM_THRESHOLD = 0.8
 """Default J- below which foam starts (the surface compressed to 80 %)."""
 FOAM_FADE = 0.3
 """Default drop of J- over which foam rises from 0 to 1 (full at J- = 0.5)."""
-_TWO_PI = 2.0 * np.pi
 
 
 @dataclass(frozen=True)
@@ -414,15 +414,12 @@ class OceanTile:
         self._k = np.hypot(kx, ky)
         self._omega = _frame_frequencies(self._k, self.params)
         self._multipliers = _multipliers(kx, ky, self._k, self.params.choppiness)
+        self._exact = time_spectrum.real_or_imaginary(self._multipliers)
 
     def spectrum_at(self, t_s: float) -> np.ndarray:
-        """``h(k, t)`` on the half plane (kx >= 0), (N, N/2 + 1) complex64."""
-        # the phase reduced in float64, its cosine and sine in float32 (vectorised:
-        # a tenth of the float64 cost; the phase error of the rounding is < 3e-7 rad)
-        phase = self._omega * float(t_s)
-        phase -= _TWO_PI * np.floor(phase / _TWO_PI)
-        phase32 = phase.astype(np.float32)
-        return self._sum * np.cos(phase32) + self._diff * np.sin(phase32)
+        """``h(k, t)`` on the half plane (kx >= 0), (N, N/2 + 1) complex64
+        (:func:`~shipwake_cli.physics.ocean.time_spectrum.spectrum`)."""
+        return time_spectrum.spectrum(self._omega, self._sum, self._diff, t_s)
 
     def fields(
         self,
@@ -523,10 +520,7 @@ class OceanTile:
         h_t = self.spectrum_at(t_s) if spectrum is None else spectrum
         if max_wavenumber_rad_m is not None:
             h_t = np.where(self._k < max_wavenumber_rad_m, h_t, np.complex64(0))
-        batch = np.empty((len(rows), *h_t.shape), np.complex64)
-        for i, row in enumerate(rows):
-            np.multiply(self._multipliers[row], h_t, out=batch[i])
-        return batch
+        return time_spectrum.field_spectra(self._multipliers, rows, h_t, self._exact)
 
 
 def _frame_frequencies(k: np.ndarray, params: OceanParams) -> np.ndarray:
