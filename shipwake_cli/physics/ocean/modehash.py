@@ -26,6 +26,8 @@ import math
 
 import numpy as np
 
+from shipwake_cli.physics.threads import in_parallel, row_blocks
+
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 _MUL1 = np.uint64(0xBF58476D1CE4E5B9)
 _MUL2 = np.uint64(0x94D049BB133111EB)
@@ -118,17 +120,24 @@ def mode_gaussians(seed: int, mx: np.ndarray, my: np.ndarray) -> tuple[np.ndarra
 
     The pair depends only on ``(seed, mx, my)`` and is bit-identical everywhere:
     :func:`mode_gaussians_numpy`'s operations, compiled
-    (:mod:`~shipwake_cli.physics.ocean.modehash_kernels`; 0.5 s -> 0.03 s for a 1024^2 tile).
+    (:mod:`~shipwake_cli.physics.ocean.modehash_kernels`; 0.5 s -> 0.08 s for a 1024^2
+    tile), in blocks of modes on threads side by side (each mode's pair is its own).
     """
     from shipwake_cli.physics.ocean.modehash_kernels import gaussians  # numba starts on use
 
     seed_key, mx64, my64 = _key_inputs(seed, mx, my)
     shape = mx64.shape
-    flat = [np.ascontiguousarray(a).reshape(-1) for a in (mx64, my64)]
-    out_r, out_i = np.empty(flat[0].shape[0]), np.empty(flat[0].shape[0])
+    flat_x, flat_y = (np.ascontiguousarray(a).reshape(-1) for a in (mx64, my64))
+    out_r, out_i = np.empty(flat_x.shape[0]), np.empty(flat_x.shape[0])
     consts = np.array([_SQRT_HALF, _LN2, _HALF_PI, 1.0 / 2.0**53])
-    coeffs = (np.array(c) for c in (_ATANH_COEFFS, _SIN_COEFFS, _COS_COEFFS))
-    gaussians(seed_key[0], *flat, _STREAM2, consts, *coeffs, out_r, out_i)
+    coeffs = tuple(np.array(c) for c in (_ATANH_COEFFS, _SIN_COEFFS, _COS_COEFFS))
+
+    def block(rows: tuple[int, int]) -> None:
+        part = slice(*rows)
+        gaussians(seed_key[0], flat_x[part], flat_y[part], _STREAM2, consts, *coeffs,
+                  out_r[part], out_i[part])  # fmt: skip
+
+    in_parallel(block, row_blocks(flat_x.shape[0]))
     return out_r.reshape(shape), out_i.reshape(shape)
 
 
