@@ -1,6 +1,6 @@
-"""The compiled spectrum at a time and the fields' spectra are their numpy definitions,
-bit for bit: times of both signs, zero, large and not finite; shifted spectra; seas with
-and without choppiness, a loop period, a finite depth."""
+"""The compiled spectrum at a time is its numpy definition, bit for bit: times of both
+signs, zero, large and not finite; seas with and without choppiness, a loop period, a
+finite depth; the products' signed zeros, underflow and overflow."""
 
 from __future__ import annotations
 
@@ -15,13 +15,22 @@ SEAS = {
         spectrum="phillips", wind_speed_mps=10.0, tile_size_m=200.0, tile_cells=128, seed=3
     ),
     "jonswap, shallow, looped": OceanParams(
-        spectrum="jonswap", wind_speed_mps=14.0, tile_size_m=300.0, tile_cells=64,
-        depth_m=12.0, loop_period_s=20.0, seed=7,
-    ),  # fmt: skip
+        spectrum="jonswap",
+        wind_speed_mps=14.0,
+        tile_size_m=300.0,
+        tile_cells=64,
+        depth_m=12.0,
+        loop_period_s=20.0,
+        seed=7,
+    ),
     "pm, no choppiness": OceanParams(
-        spectrum="pierson-moskowitz", wind_speed_mps=8.0, tile_size_m=150.0, tile_cells=96,
-        choppiness=0.0, seed=11,
-    ),  # fmt: skip
+        spectrum="pierson-moskowitz",
+        wind_speed_mps=8.0,
+        tile_size_m=150.0,
+        tile_cells=96,
+        choppiness=0.0,
+        seed=11,
+    ),
 }
 TIMES = [0.0, -0.0, 1 / 24, -1 / 24, -4.0, 2.5, 1e-9, 12345.678, 1e7 / 3, -(2.0**40)]
 
@@ -54,60 +63,39 @@ def test_spectrum_of_times_not_finite_is_the_definitions_nan():
         assert np.array_equal(got[~np.isnan(got)], expected[~np.isnan(expected)])
 
 
-@pytest.mark.parametrize("sea", sorted(SEAS))
-def test_field_spectra_are_the_numpy_definition_bit_for_bit(sea):
-    tile = OceanTile(SEAS[sea])
-    factors = tile._multipliers
-    assert ts.real_or_imaginary(factors).all()  # what the compiled products rely on
-    every = tuple(range(len(factors)))
-    for t in (-3.25, 0.0, 7.0):
-        h_t = tile.spectrum_at(t)
-        for spectrum in (h_t, tile.shifted(h_t, (0.5 * tile.cell_m, 0.5 * tile.cell_m))):
-            for rows in (every, (0,), every[::-1][:2]):
-                expected = ts.field_spectra_numpy(factors, rows, spectrum)
-                got = ts.field_spectra(factors, rows, spectrum, tile._exact)
-                assert _same(got, expected), (t, rows)
-
-
-def _special_products(values: np.ndarray, n: int = 4096):
+def _special(values: np.ndarray, n: int = 4096) -> tuple[np.ndarray, ...]:
+    """cos_part, sin_part (complex64) and cosine, sine (float32) drawn from ``values``."""
     rng = np.random.default_rng(5)
-    spectrum = np.empty(n, np.complex64)
-    spectrum.real, spectrum.imag = rng.choice(values, n), rng.choice(values, n)
-    real = rng.choice(values, n).astype(np.complex64)  # imaginary part +0
-    imaginary = np.empty(n, np.complex64)
-    imaginary.real, imaginary.imag = rng.choice([0.0, -0.0], n), rng.choice(values, n)
-    factors = np.stack([real, imaginary]).reshape(2, 64, 64)
-    exact = ts.real_or_imaginary(factors)
-    assert exact.all()
+    parts = []
+    for _ in range(2):
+        part = np.empty(n, np.complex64)
+        part.real, part.imag = rng.choice(values, n), rng.choice(values, n)
+        parts.append(part)
+    return (*parts, *(rng.choice(values, n).astype(np.float32) for _ in range(2)))
+
+
+def _combined(cos_part, sin_part, cosine, sine) -> tuple[np.ndarray, np.ndarray]:
+    """numpy's ``cos_part * cosine + sin_part * sine``, and the compiled pass's."""
+    from shipwake_cli.physics.ocean.time_spectrum_kernels import combine_into
+
+    got = np.empty_like(cos_part)
     with np.errstate(all="ignore"):
-        expected = ts.field_spectra_numpy(factors, (0, 1), spectrum.reshape(64, 64))
-        got = ts.field_spectra(factors, (0, 1), spectrum.reshape(64, 64), exact)
+        expected = cos_part * cosine + sin_part * sine
+        combine_into(cos_part, sin_part, cosine, sine, got)
     return got, expected
 
 
 def test_products_round_as_numpys_fused_ones_signed_zeros_underflow_and_overflow_included():
     # 1e-30 * 1e-30 underflows: numpy's fused product keeps the sign of the zero
     values = np.array([0.0, -0.0, 1e-30, -1e-30, 1e-44, 3.0, -2.5e38, 0.7], np.float32)
-    got, expected = _special_products(values)
+    got, expected = _combined(*_special(values))
     assert _same(got, expected)
 
 
 def test_products_of_infinities_and_nan_are_nan_where_numpys_are():
     values = np.array([0.0, -0.0, np.inf, -np.inf, np.nan, 3.0], np.float32)
-    got, expected = _special_products(values)
+    got, expected = _combined(*_special(values))
     nan = np.isnan(expected.real) | np.isnan(expected.imag)
     assert nan.any()
     assert np.array_equal(np.isnan(got.real) | np.isnan(got.imag), nan)
     assert _same(got[~nan], expected[~nan])  # NaN's payloads aside
-
-
-def test_a_factor_with_two_nonzero_parts_is_left_to_numpy():
-    rng = np.random.default_rng(2)
-    factors = (rng.normal(size=(2, 16, 16)) + 1j * rng.normal(size=(2, 16, 16))).astype(
-        np.complex64
-    )
-    spectrum = (rng.normal(size=(16, 16)) + 1j * rng.normal(size=(16, 16))).astype(np.complex64)
-    exact = ts.real_or_imaginary(factors)
-    assert not exact.any()
-    got = ts.field_spectra(factors, (1, 0), spectrum, exact)
-    assert _same(got, ts.field_spectra_numpy(factors, (1, 0), spectrum))

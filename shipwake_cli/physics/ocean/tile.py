@@ -414,7 +414,6 @@ class OceanTile:
         self._k = np.hypot(kx, ky)
         self._omega = _frame_frequencies(self._k, self.params)
         self._multipliers = _multipliers(kx, ky, self._k, self.params.choppiness)
-        self._exact = time_spectrum.real_or_imaginary(self._multipliers)
 
     def spectrum_at(self, t_s: float) -> np.ndarray:
         """``h(k, t)`` on the half plane (kx >= 0), (N, N/2 + 1) complex64
@@ -520,7 +519,10 @@ class OceanTile:
         h_t = self.spectrum_at(t_s) if spectrum is None else spectrum
         if max_wavenumber_rad_m is not None:
             h_t = np.where(self._k < max_wavenumber_rad_m, h_t, np.complex64(0))
-        return time_spectrum.field_spectra(self._multipliers, rows, h_t, self._exact)
+        batch = np.empty((len(rows), *h_t.shape), np.complex64)
+        for i, row in enumerate(rows):
+            np.multiply(self._multipliers[row], h_t, out=batch[i])
+        return batch
 
 
 def _frame_frequencies(k: np.ndarray, params: OceanParams) -> np.ndarray:
@@ -535,19 +537,26 @@ def _frame_frequencies(k: np.ndarray, params: OceanParams) -> np.ndarray:
 def _multipliers(kx: np.ndarray, ky: np.ndarray, k: np.ndarray, chop: float) -> np.ndarray:
     """Spectral factors of height, slopes and (if chop > 0) displacement and Jacobian.
 
-    Order: height, d/dx, d/dy, then dx, dy, jxx - 1, jyy - 1, jxy. (n, N, N/2+1) complex64.
+    Order: height, d/dx, d/dy, then dx, dy, jxx - 1, jyy - 1, jxy. (n, N, N/2+1) complex64,
+    each factor computed in float64 on a thread of its own and rounded.
     """
-    factors = [np.ones_like(kx), 1j * kx, 1j * ky]
+    makers = [lambda: np.ones_like(kx), lambda: 1j * kx, lambda: 1j * ky]
     if chop > 0:
         inv_k = np.divide(1.0, k, out=np.zeros_like(k), where=k > 0)
-        factors += [
-            1j * chop * kx * inv_k,
-            1j * chop * ky * inv_k,
-            -chop * kx * kx * inv_k,
-            -chop * ky * ky * inv_k,
-            -chop * kx * ky * inv_k,
+        makers += [
+            lambda: 1j * chop * kx * inv_k,
+            lambda: 1j * chop * ky * inv_k,
+            lambda: -chop * kx * kx * inv_k,
+            lambda: -chop * ky * ky * inv_k,
+            lambda: -chop * kx * ky * inv_k,
         ]
-    return np.stack([np.asarray(f, dtype=np.complex64) for f in factors])
+    out = np.empty((len(makers), *kx.shape), np.complex64)
+
+    def fill(i: int) -> None:
+        out[i] = makers[i]()
+
+    in_parallel(fill, range(len(makers)))
+    return out
 
 
 def _assemble(out: np.ndarray, n: int, cell_m: float) -> TileFields:

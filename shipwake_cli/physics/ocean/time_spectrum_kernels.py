@@ -1,14 +1,14 @@
-"""Compiled passes of :mod:`~shipwake_cli.physics.ocean.time_spectrum`: the phases, the
-spectrum from the cosines and sines, and the fields' spectra.
+"""Compiled passes of :func:`~shipwake_cli.physics.ocean.time_spectrum.spectrum`: the
+phases, and the spectrum from their cosines and sines.
 
 Each repeats the numpy definition's float operations in its order, so the same bits.
 numpy multiplies complex64 arrays with fused multiply-adds (its SIMD loop for
 processors with FMA): ``re = fma(a.re, b.re, -(a.im b.im))``,
-``im = fma(a.re, b.im, a.im b.re)``, the second products rounded first.
-:func:`_fma` is that fused multiply-add wherever its addend or product is an exact
-zero, which is the case for every product here (see the module this serves): the
-float32 product is exact in float64 and adding a zero rounds nothing, so the one
-rounding is float64's to float32, signed zeros and underflow included.
+``im = fma(a.re, b.im, a.im b.re)``, the second products rounded first. Here ``b``
+is ``c + 0i``, so in each part the product or the addend is an exact zero, and
+:func:`_fma` is then that fused multiply-add: the float32 product is exact in
+float64, adding a zero rounds nothing, and the one rounding is float64's to
+float32, signed zeros and underflow included.
 """
 
 from __future__ import annotations
@@ -27,9 +27,10 @@ def _fma(a, b, c):
 
 
 @njit(**_JIT, inline="always")
-def _times(a, b_re, b_im):
-    """numpy's complex64 product ``a (b_re + b_im i)`` as (re, im) float32."""
-    return _fma(a.real, b_re, -(a.imag * b_im)), _fma(a.real, b_im, a.imag * b_re)
+def _times_real(a, c):
+    """numpy's complex64 product ``a (c + 0i)`` as (re, im) float32."""
+    zero = np.float32(0.0)
+    return _fma(a.real, c, -(a.imag * zero)), _fma(a.real, zero, a.imag * c)
 
 
 @njit(**_JIT)
@@ -45,20 +46,7 @@ def phases_into(omega, t_s, two_pi, out):
 @njit(**_JIT)
 def combine_into(cos_part, sin_part, cosine, sine, out):
     """out[k] = cos_part[k] (cosine[k] + 0i) + sin_part[k] (sine[k] + 0i), complex64."""
-    zero = np.float32(0.0)
     for k in range(out.shape[0]):
-        re1, im1 = _times(cos_part[k], cosine[k], zero)
-        re2, im2 = _times(sin_part[k], sine[k], zero)
+        re1, im1 = _times_real(cos_part[k], cosine[k])
+        re2, im2 = _times_real(sin_part[k], sine[k])
         out[k] = complex(re1 + re2, im1 + im2)
-
-
-@njit(**_JIT)
-def products_into(spectrum, factors, rows, out):
-    """out[i, k] = factors[rows[i], k] spectrum[k], complex64, each factor real or imaginary."""
-    for i in range(rows.shape[0]):
-        factor = factors[rows[i]]
-        field = out[i]
-        for k in range(spectrum.shape[0]):
-            h = spectrum[k]
-            re, im = _times(factor[k], h.real, h.imag)
-            field[k] = complex(re, im)
