@@ -62,6 +62,13 @@ EXR = {
     "blender": "{{layout: blender, compression: {compression}}}",
     "shipwake": "{{layout: shipwake, half: true, compression: {compression}}}",
 }
+WRITES = {
+    "blender": "the same 3 tile maps plus world disp and foam of a {cells}^2 domain with "
+    "the ship's wake and spray (5 RGBA half EXR)",
+    "shipwake": "one half EXR of a {cells}^2 domain with the ship's wake and spray "
+    "(height, wake, dx, dy, foam)",
+}
+"""What shipwake writes per frame in each layout, said under the table."""
 ONE_SHIP = """
   - name: destroyer
     type: destroyer
@@ -252,9 +259,9 @@ def main() -> None:
         if not args.keep:
             shutil.rmtree(folder, ignore_errors=True)
     print(
-        f"Blender writes disp, normal, foam of the {cells}^2 tile per frame (3 EXR); "
-        f"shipwake writes the same 3 tile maps plus world disp and foam of a {cells}^2 "
-        "domain with the ship's wake and spray (5 EXR), all RGBA half; Blender's ZIP."
+        f"Blender writes disp, normal, foam of the {cells}^2 tile per frame (3 RGBA half "
+        f"EXR, ZIP); shipwake writes {WRITES[args.layout].format(cells=cells)}, "
+        f"compression {args.compression}."
     )
     print("\n".join(table(results, args.frames)))
     print(f"machine after: {machine()}")
