@@ -10,27 +10,20 @@ import pytest
 from shipwake_cli.physics.ocean import OceanParams, OceanTile
 from shipwake_cli.physics.ocean import time_spectrum as ts
 
+
+def _sea(spectrum: str, wind_mps: float, size_m: float, cells: int, seed: int, **more):
+    return OceanParams(
+        spectrum=spectrum, wind_speed_mps=wind_mps, tile_size_m=size_m, tile_cells=cells,
+        seed=seed, **more,
+    )  # fmt: skip
+
+
 SEAS = {
-    "phillips, choppy": OceanParams(
-        spectrum="phillips", wind_speed_mps=10.0, tile_size_m=200.0, tile_cells=128, seed=3
+    "phillips, choppy": _sea("phillips", 10.0, 200.0, 128, 3),
+    "jonswap, shallow, looped": _sea(
+        "jonswap", 14.0, 300.0, 64, 7, depth_m=12.0, loop_period_s=20.0
     ),
-    "jonswap, shallow, looped": OceanParams(
-        spectrum="jonswap",
-        wind_speed_mps=14.0,
-        tile_size_m=300.0,
-        tile_cells=64,
-        depth_m=12.0,
-        loop_period_s=20.0,
-        seed=7,
-    ),
-    "pm, no choppiness": OceanParams(
-        spectrum="pierson-moskowitz",
-        wind_speed_mps=8.0,
-        tile_size_m=150.0,
-        tile_cells=96,
-        choppiness=0.0,
-        seed=11,
-    ),
+    "pm, no choppiness": _sea("pierson-moskowitz", 8.0, 150.0, 96, 11, choppiness=0.0),
 }
 TIMES = [0.0, -0.0, 1 / 24, -1 / 24, -4.0, 2.5, 1e-9, 12345.678, 1e7 / 3, -(2.0**40)]
 
