@@ -18,7 +18,7 @@ import ctypes
 import ctypes.util
 import gc
 from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from contextlib import ExitStack, contextmanager
 
 _M_TRIM_THRESHOLD = -1
 _M_TOP_PAD = -2
@@ -72,26 +72,16 @@ def collector_paused() -> Iterator[None]:
 @contextmanager
 def run_memory() -> Iterator[Callable[[], None]]:
     """The memory of a run: :func:`reuse_freed_memory`, and the cyclic collector paused
-    while the run sets up (its compiled kernels loaded, tile and tracks built: 0.1 s of
-    collections finding nothing), until it calls the function this yields. The objects
-    made so far are then frozen, and unfrozen when the run leaves, so a process that
-    runs again collects them as usual. Process-wide, as the collector is.
+    (:func:`collector_paused`) while the run sets up (its compiled kernels loaded, tile
+    and tracks built: 0.1 s of collections finding nothing), until it calls the function
+    this yields. The objects made so far are then frozen, and unfrozen when the run
+    leaves, so a process that runs again collects them as usual. Process-wide, as the
+    collector is.
     """
     reuse_freed_memory()
-    was_enabled = gc.isenabled()
-    gc.disable()
-    paused = True
-
-    def set_up() -> None:
-        nonlocal paused
-        if paused:
-            paused = False
-            gc.freeze()
-            if was_enabled:
-                gc.enable()
-
     try:
-        yield set_up
+        with ExitStack() as set_up:
+            set_up.enter_context(collector_paused())
+            yield set_up.close  # closing twice closes nothing more
     finally:
-        set_up()
         gc.unfreeze()
