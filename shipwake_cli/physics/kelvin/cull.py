@@ -15,6 +15,7 @@ from typing import Protocol
 import numpy as np
 
 from shipwake_cli.physics.kelvin import geometry as kg
+from shipwake_cli.physics.kelvin.cull_kernels import line_boxes, range_tables
 
 
 class _Params(Protocol):
@@ -35,34 +36,8 @@ class Frame(Protocol):
     def cut_wavelength_m(self) -> float: ...
 
 
-_CULL_BLOCKS = 64
-"""Blocks of the track table the line culling bounds the track by."""
 _BIN_WIDTH = float(np.deg2rad(1.2))
 """More than the widest theta bin of any sheet (radians)."""
-
-
-def _block_boxes(table: kg.TrackTable) -> tuple[np.ndarray, np.ndarray]:
-    """The track table cut into blocks by path offset: each block's offset range and box."""
-    n = len(table.offset_m)
-    edges = np.unique(np.linspace(0, n - 1, min(_CULL_BLOCKS, n - 1) + 1).astype(np.int64))
-    lo, hi = edges[:-1], edges[1:] + 1
-    pos = table.position_m
-    box = np.stack(
-        [
-            np.minimum.reduceat(pos[:, 0], lo)[: len(lo)],
-            np.maximum.reduceat(pos[:, 0], lo)[: len(lo)],
-            np.minimum.reduceat(pos[:, 1], lo)[: len(lo)],
-            np.maximum.reduceat(pos[:, 1], lo)[: len(lo)],
-        ],
-        axis=1,
-    )
-    # reduceat takes [lo_k, lo_{k+1}); widen each box by the next entry (its end point)
-    nxt = pos[np.minimum(hi - 1, n - 1)]
-    box[:, 0] = np.minimum(box[:, 0], nxt[:, 0])
-    box[:, 1] = np.maximum(box[:, 1], nxt[:, 0])
-    box[:, 2] = np.minimum(box[:, 2], nxt[:, 1])
-    box[:, 3] = np.maximum(box[:, 3], nxt[:, 1])
-    return np.stack([table.offset_m[lo], table.offset_m[np.minimum(hi - 1, n - 1)]], 1), box
 
 
 def pairs_reaching(f: Frame, first: int, bounds: tuple) -> np.ndarray:
@@ -78,51 +53,85 @@ def pairs_reaching(f: Frame, first: int, bounds: tuple) -> np.ndarray:
 
 def pair_boxes(f: Frame, first: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Boxes the live cells of each pair of neighbouring crest lines (n, n + 1), n from
-    ``first``, cannot leave, as (pairs, 4) lows and highs (x at columns 0, 1; y at 2, 3),
-    and the pairs kept whatever the box.
+    ``first``, cannot leave, as (pairs, groups, 4) lows and highs (x at 0, 1; y at 2, 3;
+    a pair may reach a box only if one of its groups' boxes meets it), and the pairs kept
+    whatever the box.
 
     A conservative bound, so the pairs left out have no live cell there: where a
     cell is live the wave is resolved at one of its corners, ``lambda cos^2 theta``
-    above the cut, so ``cos theta >= c``; then (emission model) its crest points
-    lie within ``offset + d / 2`` of the track point ``d = (s / 2) cos theta``
-    behind the ship, ``d`` in ``[(s / 2) c, s / 2]``, plus the live test's and
-    the splat's reach. The crest-line model's points lie within ``s + offset``
-    of the line's track point.
+    above the cut, so ``|theta|`` is below ``theta_r = arccos(sqrt(cut / lambda))``
+    plus a bin. The emission model's points are bounded per group of theta
+    (:func:`emission_boxes`); the crest-line model's lie within ``s + offset`` of the
+    line's track point. Each box is grown by the live test's margin.
     """
     lines = f.lines
     n0 = np.arange(first, len(lines) - 1)
     s_a, s_b = lines.path_m[n0], lines.path_m[n0 + 1]
     lam = np.maximum(kg.transverse_wavelength_m(lines.speed_mps[n0]),
                      kg.transverse_wavelength_m(lines.speed_mps[n0 + 1]))  # fmt: skip
-    drift = float(np.hypot(*f.params.drift_mps)) * lines.age_s[n0 + 1]
-    reach = 2.0 * lam + 0.01 * s_b + 6.0 * f.cell_m + drift + f.offset_m
+    none = np.zeros(len(n0), bool)
     if f.params.turn_model == "crest-line":
+        drift = float(np.hypot(*f.params.drift_mps)) * lines.age_s[n0 + 1]
+        reach = 2.0 * lam + 0.01 * s_b + 6.0 * f.cell_m + drift + f.offset_m
         boxes = []
         for idx, s in ((n0, s_a), (n0 + 1, s_b)):
             p, r = lines.origin_m[idx], reach + s
             boxes.append(np.stack([p[:, 0] - r, p[:, 0] + r, p[:, 1] - r, p[:, 1] + r], 1))
-        none = np.zeros(len(n0), bool)
-        return np.minimum(boxes[0], boxes[1]), np.maximum(boxes[0], boxes[1]), none
+        return (
+            np.minimum(boxes[0], boxes[1])[:, None],
+            np.maximum(boxes[0], boxes[1])[:, None],
+            none,
+        )
     c = np.sqrt(np.clip(f.cut_wavelength_m / np.maximum(lam, 1e-12), 0.0, 1.0))
-    c = np.cos(np.minimum(np.arccos(c) + _BIN_WIDTH, np.pi / 2))
-    d_lo, d_hi = 0.5 * s_a * c, 0.5 * s_b
-    span, box = _block_boxes(lines.table)
-    used = (span[None, :, 1] >= d_lo[:, None]) & (span[None, :, 0] <= d_hi[:, None])
-    r = reach[:, None] + 0.5 * np.minimum(span[None, :, 1], d_hi[:, None])
-    inf = np.inf
-    lo_x = np.where(used, box[None, :, 0] - r, inf).min(axis=1)
-    hi_x = np.where(used, box[None, :, 1] + r, -inf).max(axis=1)
-    lo_y = np.where(used, box[None, :, 2] - r, inf).min(axis=1)
-    hi_y = np.where(used, box[None, :, 3] + r, -inf).max(axis=1)
-    lows, highs = np.stack([lo_x, lo_x, lo_y, lo_y], 1), np.stack([hi_x, hi_x, hi_y, hi_y], 1)
-    far = d_hi > lines.table.offset_m[-1]  # the line reaches past the table: keep it
-    return lows, highs, far
+    theta_r = np.minimum(np.arccos(c) + _BIN_WIDTH, np.pi / 2)  # per pair
+    line_theta = np.zeros(len(lines))  # per line: the wider of its two pairs'
+    line_theta[n0] = theta_r
+    line_theta[n0 + 1] = np.maximum(line_theta[n0 + 1], theta_r)
+    low, high = emission_boxes(f, line_theta)
+    lows = np.minimum(low[n0], low[n0 + 1])
+    highs = np.maximum(high[n0], high[n0 + 1])
+    # the live test's margin: 6 sample spacings (each at most max(cell, lambda / samples
+    # per wavelength), snapped down) and a tenth of a bin's chord (inside its group's box)
+    with np.errstate(invalid="ignore"):
+        size = np.hypot(high[..., 0] - low[..., 0], high[..., 1] - low[..., 1])
+    chord = np.where(high[..., 0] >= low[..., 0], size, 0.0)
+    chord = np.maximum(chord[n0], chord[n0 + 1])
+    step = np.maximum(f.cell_m, lam / f.params.samples_per_wavelength) * (1.0 + 1e-9)
+    margin = ((6.0 * step)[:, None] + 0.1 * chord)[..., None]
+    lows, highs = (lows - margin)[..., [0, 0, 1, 1]], (highs + margin)[..., [0, 0, 1, 1]]
+    with np.errstate(invalid="ignore"):
+        bounded = ~np.isnan(lows) & ~np.isnan(highs) & (lows > -np.inf) & (highs < np.inf)
+    return lows, highs, ~np.all(bounded | (lows == np.inf), axis=(1, 2))
+
+
+_GROUPS = 12
+"""Groups of theta (-90 to 90 degrees, each grown by a bin) a line's points are bounded by."""
+
+
+def emission_boxes(f: Frame, theta_r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Boxes holding the emission model's crest points of every line, by group of theta
+    (:data:`_GROUPS` of -90 to 90 degrees, each grown by a bin on both sides, so that each
+    bin lies in one), for ``|theta| <= theta_r`` (per line): (lines, groups, 2) lows and
+    highs of (x, y); +inf and -inf where a group is empty
+    (:func:`~shipwake_cli.physics.kelvin.cull_kernels.line_boxes`)."""
+    table = f.lines.table
+    rows = np.stack([table.position_m[:, 0], table.position_m[:, 1], table.heading_rad])
+    low, high = range_tables(np.ascontiguousarray(rows, dtype=np.float64))
+    groups = np.linspace(-np.pi / 2, np.pi / 2, _GROUPS + 1)
+    shape = (len(f.lines), _GROUPS, 2)
+    lows, highs = np.empty(shape), np.empty(shape)
+    path = np.ascontiguousarray(f.lines.path_m, dtype=np.float64)
+    offsets = np.ascontiguousarray(table.offset_m, dtype=np.float64)
+    line_boxes(
+        path, theta_r, float(f.offset_m), offsets, low, high, groups, _BIN_WIDTH, lows, highs
+    )
+    return lows, highs
 
 
 def _meets(lows: np.ndarray, highs: np.ndarray, bounds: tuple) -> np.ndarray:
-    """Whether boxes (x from lows[:, 0] to highs[:, 1], y from lows[:, 2] to highs[:, 3])
-    meet the box ``bounds``."""
+    """Whether some group's box of each pair (x from lows[..., 0] to highs[..., 1], y from
+    lows[..., 2] to highs[..., 3]; (pairs, groups, 4)) meets the box ``bounds``."""
     xmin, xmax, ymin, ymax = bounds
-    return (
-        (highs[:, 1] >= xmin) & (lows[:, 0] <= xmax) & (highs[:, 3] >= ymin) & (lows[:, 2] <= ymax)
-    )
+    meets = (highs[..., 1] >= xmin) & (lows[..., 0] <= xmax)
+    meets &= (highs[..., 3] >= ymin) & (lows[..., 2] <= ymax)
+    return meets.any(axis=1)
