@@ -57,13 +57,14 @@ def test_every_crest_point_lies_in_its_groups_boxes(name):
     assert np.all(size < 0.8 * f.lines.path_m[line])
 
 
-def test_range_tables_give_each_range_its_least_and_greatest():
-    rows = np.random.default_rng(3).normal(size=(3, 777))
+@pytest.mark.parametrize("n", [1, 2, 3, 777])
+def test_range_tables_give_each_range_its_least_and_greatest(n):
+    rows = np.random.default_rng(n).normal(size=(3, n))
     low, high = range_tables(rows)
     rng = np.random.default_rng(4)
     for _ in range(300):
-        i0 = int(rng.integers(0, 777))
-        i1 = int(rng.integers(i0, 777))
+        i0 = int(rng.integers(0, n))
+        i1 = int(rng.integers(i0, n))
         level = int(np.floor(np.log2(i1 - i0 + 1)))
         j = i1 - (1 << level) + 1
         lo = np.minimum(low[level, :, i0], low[level, :, j])
@@ -83,9 +84,13 @@ def _same(a: dict, b: dict) -> bool:
     return a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a)
 
 
-@pytest.mark.parametrize("turn_model", ["emission", "crest-line"])
+@pytest.mark.parametrize(
+    "params",
+    [{"turn_model": "emission"}, {"turn_model": "crest-line"}, {"theta_mapping": "paper"}],
+    ids=["emission", "crest-line", "paper"],
+)
 @pytest.mark.parametrize("t_s", [-40.0, 3.0, 25.0])
-def test_culling_changes_no_interval_in_random_boxes(monkeypatch, turn_model, t_s):
+def test_culling_changes_no_interval_in_random_boxes(monkeypatch, params, t_s):
     rng = np.random.default_rng(int(t_s) + 100)
     boxes = [(-800.0, 800.0, -600.0, 600.0), (-378.0, -84.0, 362.0, 398.0)]  # grid, cargo's
     for _ in range(10):
@@ -94,11 +99,11 @@ def test_culling_changes_no_interval_in_random_boxes(monkeypatch, turn_model, t_
     every = lambda f, first, b: np.ones(len(f.lines) - 1 - first, bool)  # noqa: E731
     live = 0
     for box in boxes:
-        for lo, hi in kv._sheets(False):
-            culled = kv._intervals(_frame(TURNING, t_s, turn_model=turn_model), lo, hi, box)
+        for lo, hi in kv._sheets(params.get("theta_mapping") == "paper"):
+            culled = kv._intervals(_frame(TURNING, t_s, **params), lo, hi, box)
             with monkeypatch.context() as m:
                 m.setattr(kv, "_pairs_reaching", every)
-                whole = kv._intervals(_frame(TURNING, t_s, turn_model=turn_model), lo, hi, box)
+                whole = kv._intervals(_frame(TURNING, t_s, **params), lo, hi, box)
             live += len(whole.get("nr", ()))
             assert _same(culled, whole)
     assert live > 1000
