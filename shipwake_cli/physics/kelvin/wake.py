@@ -216,26 +216,35 @@ def _line_heights_m(f: _Frame, idx: np.ndarray, theta: np.ndarray) -> np.ndarray
     return np.where(u >= p.speed_floor_mps, h, 0.0)
 
 
+def _theta_terms(f: _Frame, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+    """What :func:`_crest_amplitude_m` computes of ``theta`` alone: ``|alpha|`` (the
+    paper's stand-in in its mode), Kelvin's stationary-phase gain (None in the paper's
+    mode) and ``cos^2 theta``; both crest lines of a column share them."""
+    if f.paper:
+        return np.abs(theta) - kg.PAPER_THETA_SHIFT, None, np.cos(theta) ** 2
+    return np.abs(kg.kelvin_alpha(theta)), kg.stationary_phase_gain(theta), np.cos(theta) ** 2
+
+
 def _crest_amplitude_m(
-    f: _Frame, idx: np.ndarray, theta: np.ndarray
+    f: _Frame, idx: np.ndarray, theta: np.ndarray, terms: tuple | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
     """Crest elevation of line ``idx`` at wave direction ``theta`` (metres), and
-    whether the point still exists under the ageing rule (alpha > alpha_max tau / T)."""
+    whether the point still exists under the ageing rule (alpha > alpha_max tau / T).
+    terms : :func:`_theta_terms` of ``theta``, if the caller has them."""
     lines, p = f.lines, f.params
     u, age = lines.speed_mps[idx], lines.age_s[idx]
     life = kg.default_lifetime_s(u) if p.lifetime_s is None else p.lifetime_s
     with np.errstate(divide="ignore", invalid="ignore"):
         aged = np.where(life > 0, age / life, np.inf)
+    alpha, gain, cos2 = _theta_terms(f, theta) if terms is None else terms
     if f.paper:
-        alpha = np.abs(theta) - kg.PAPER_THETA_SHIFT
         law = np.ones_like(theta)
         alive = alpha > kg.PAPER_ALPHA_MAX * aged
     else:
-        alpha = np.abs(kg.kelvin_alpha(theta))
         ratio = kg.cusp_ratio(idx)
-        law = np.where(idx > 0, np.minimum(kg.stationary_phase_gain(theta), 0.5 * ratio) / ratio, 0)
+        law = np.where(idx > 0, np.minimum(gain, 0.5 * ratio) / ratio, 0)
         alive = (alpha > kg.ALPHA_CUSP * aged) | (idx == 0)
-    wavelength = kg.transverse_wavelength_m(u) * np.cos(theta) ** 2
+    wavelength = kg.transverse_wavelength_m(u) * cos2
     c = np.clip(wavelength / f.cut_wavelength_m - 1.0, 0.0, 1.0)
     resolved = c * c * (3.0 - 2.0 * c)
     return _line_heights_m(f, idx, theta) * law * resolved * alive, alive
@@ -359,12 +368,13 @@ def _columns(f: _Frame, cells: dict) -> dict:
     ia = cells["line"][cell]
     lines, out = f.lines, {"nr": cells["nr"][cell]}
     alive = np.zeros(len(theta), dtype=bool)
+    terms = _theta_terms(f, theta)
     for key, idx in (("a", ia), ("b", ia + 1)):
         out["x" + key], out["y" + key], heading = _points(f, idx, theta)
         tx, ty = kg.crest_tangents_m(heading, lines.path_m[idx], theta)
         out["t" + key] = np.hypot(tx, ty) * span
         out["c" + key] = (tx, ty)
-        out["z" + key], live = _crest_amplitude_m(f, idx, theta)
+        out["z" + key], live = _crest_amplitude_m(f, idx, theta, terms)
         out["age" + key] = lines.age_s[idx]
         alive |= live
     dx, dy = out["xb"] - out["xa"], out["yb"] - out["ya"]
