@@ -99,9 +99,10 @@ def pair_boxes(f: Frame, first: int) -> tuple[np.ndarray, np.ndarray, np.ndarray
     step = np.maximum(f.cell_m, lam / f.params.samples_per_wavelength) * (1.0 + 1e-9)
     margin = ((6.0 * step)[:, None] + 0.1 * chord)[..., None]
     lows, highs = (lows - margin)[..., [0, 0, 1, 1]], (highs + margin)[..., [0, 0, 1, 1]]
-    with np.errstate(invalid="ignore"):
-        bounded = ~np.isnan(lows) & ~np.isnan(highs) & (lows > -np.inf) & (highs < np.inf)
-    return lows, highs, ~np.all(bounded | (lows == np.inf), axis=(1, 2))
+    # kept whatever the box: a pair with a NaN bound, or a non-empty box without a finite
+    # end (an empty group's box is +inf to -inf, and meets nothing)
+    bounded = ~np.isnan(lows) & ~np.isnan(highs) & (lows > -np.inf) & (highs < np.inf)
+    return lows, highs, ~np.all(bounded, axis=(1, 2))
 
 
 _GROUPS = 12
