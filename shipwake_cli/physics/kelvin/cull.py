@@ -66,11 +66,10 @@ def pair_boxes(f: Frame, first: int) -> tuple[np.ndarray, np.ndarray, np.ndarray
     """
     lines = f.lines
     n0 = np.arange(first, len(lines) - 1)
-    s_a, s_b = lines.path_m[n0], lines.path_m[n0 + 1]
     lam = np.maximum(kg.transverse_wavelength_m(lines.speed_mps[n0]),
                      kg.transverse_wavelength_m(lines.speed_mps[n0 + 1]))  # fmt: skip
-    none = np.zeros(len(n0), bool)
     if f.params.turn_model == "crest-line":
+        s_a, s_b = lines.path_m[n0], lines.path_m[n0 + 1]
         drift = float(np.hypot(*f.params.drift_mps)) * lines.age_s[n0 + 1]
         reach = 2.0 * lam + 0.01 * s_b + 6.0 * f.cell_m + drift + f.offset_m
         boxes = []
@@ -80,7 +79,7 @@ def pair_boxes(f: Frame, first: int) -> tuple[np.ndarray, np.ndarray, np.ndarray
         return (
             np.minimum(boxes[0], boxes[1])[:, None],
             np.maximum(boxes[0], boxes[1])[:, None],
-            none,
+            np.zeros(len(n0), bool),
         )
     c = np.sqrt(np.clip(f.cut_wavelength_m / np.maximum(lam, 1e-12), 0.0, 1.0))
     theta_r = np.minimum(np.arccos(c) + _BIN_WIDTH, np.pi / 2)  # per pair

@@ -99,13 +99,12 @@ def line_boxes(path, theta_r, offset_m, table_offset, low, high, groups, bin_wid
     levels = low.shape[0]
     for line in range(path.shape[0]):
         s = path[line]
+        if not (s >= 0.0) or not math.isfinite(s):
+            lows[line], highs[line] = math.nan, math.nan
+            continue
         for g in range(groups.shape[0] - 1):
             ta = max(groups[g] - bin_width, -theta_r[line])
             tb = min(groups[g + 1] + bin_width, theta_r[line])
-            if not (s >= 0.0) or not math.isfinite(s):
-                for k in range(2):
-                    lows[line, g, k], highs[line, g, k] = math.nan, math.nan
-                continue
             if ta > tb:
                 for k in range(2):
                     lows[line, g, k], highs[line, g, k] = math.inf, -math.inf
