@@ -424,6 +424,23 @@ def test_seeded_per_ship_emitter_and_step():
     assert np.all(sp.decode_ids(e.ids)[0] == 1)
 
 
+def test_a_re_keyed_stream_is_a_new_philox_of_that_key():
+    """StepStreams.at gives the numbers of step_generator's own Philox, stream after
+    stream, whatever was drawn from the one before (the emission's counts and blocks)."""
+    from shipwake_cli.physics.spray.emission import StepStreams, step_generator
+
+    rng = np.random.default_rng(3)
+    for seed, ship in ((0, 0), (2**64 - 1, 2047), (123456789, 5)):
+        streams = StepStreams(seed, ship)
+        for _ in range(40):
+            emitter, step = int(rng.integers(0, 4)), int(rng.integers(-(2**35) + 1, 2**35))
+            mine, fresh = streams.at(emitter, step), step_generator(seed, ship, emitter, step)
+            n = int(rng.integers(0, 9))
+            assert mine.random() == fresh.random()
+            np.testing.assert_array_equal(mine.random((n, 6)), fresh.random((n, 6)))
+            assert mine.integers(0, 2**62) == fresh.integers(0, 2**62)
+
+
 def test_ids_round_trip_and_fit_int64():
     emitter = np.array([0, 1, 2, 3, 3])
     step = np.array([-(2**35) + 1, -1, 0, 5, 2**35 - 1])

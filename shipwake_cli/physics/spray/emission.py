@@ -193,18 +193,55 @@ def decode_ids(ids: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.
     return ship, emitter, step, index
 
 
-def step_generator(
-    seed: int, ship: int, emitter: int, step: int, tag: int = RNG_TAG
-) -> np.random.Generator:
-    """The random stream of one (seed, ship, emitter, step): Philox with a derived key."""
+def _stream_key(seed: int, ship: int, emitter: int, step: int, tag: int) -> np.ndarray:
+    """The Philox key of one (seed, ship, emitter, step) stream: (2,) uint64."""
     word = (
         (tag << 56)
         | (ship << (EMITTER_BITS + STEP_BITS))
         | (emitter << STEP_BITS)
         | (step + STEP_OFFSET)
     )
-    key = np.array([seed % (1 << 64), word], dtype=np.uint64)
-    return np.random.Generator(np.random.Philox(key=key))
+    return np.array([seed % (1 << 64), word], dtype=np.uint64)
+
+
+def step_generator(
+    seed: int, ship: int, emitter: int, step: int, tag: int = RNG_TAG
+) -> np.random.Generator:
+    """The random stream of one (seed, ship, emitter, step): Philox with a derived key."""
+    return np.random.Generator(np.random.Philox(key=_stream_key(seed, ship, emitter, step, tag)))
+
+
+_FRESH = np.zeros(4, np.uint64)
+
+
+class StepStreams:
+    """One ship's (emitter, step) streams, drawn one at a time from a single generator.
+
+    :meth:`at` re-keys the generator and returns it at the start of that stream:
+    the same numbers as :func:`step_generator`'s, without building a Philox per
+    stream (30 us each, mostly the bit generator's set-up; re-keying takes 4 us).
+    The generator returned is valid until the next call.
+    """
+
+    def __init__(self, seed: int, ship: int, tag: int = RNG_TAG) -> None:
+        self.seed, self.ship, self.tag = seed, ship, tag
+        self._bits = np.random.Philox(key=_stream_key(seed, ship, 0, 0, tag))
+        self._generator = np.random.Generator(self._bits)
+
+    def at(self, emitter: int, step: int) -> np.random.Generator:
+        """The generator at the first number of stream (emitter, step)."""
+        self._bits.state = {  # a new Philox's state: counter 0, buffer empty
+            "bit_generator": "Philox",
+            "state": {
+                "counter": _FRESH,
+                "key": _stream_key(self.seed, self.ship, emitter, step, self.tag),
+            },
+            "buffer": _FRESH,
+            "buffer_pos": 4,
+            "has_uint32": 0,
+            "uinteger": 0,
+        }
+        return self._generator
 
 
 # -- emission --------------------------------------------------------------------
@@ -217,28 +254,30 @@ def _draw_steps(
     speed = ship.track.speed_mps((steps + 0.5) * dt_s)
     expected = params.rates_per_s(ship.length_m, speed) * dt_s
     counts = np.zeros(expected.shape, np.int64)
-    gens: dict[tuple[int, int], np.random.Generator] = {}
-    for i, e in zip(*np.nonzero(expected > 0), strict=True):
-        g = step_generator(seed, ship.index, int(e), int(steps[i]))
-        counts[i, e] = min(MAX_PER_STEP, int(np.floor(expected[i, e] + g.random())))
-        gens[(int(i), int(e))] = g
+    streams = StepStreams(seed, ship.index)
+    live = [(int(i), int(e)) for i, e in zip(*np.nonzero(expected > 0), strict=True)]
+    for i, e in live:
+        u = streams.at(e, int(steps[i])).random()
+        counts[i, e] = min(MAX_PER_STEP, int(np.floor(expected[i, e] + u)))
     for i in np.flatnonzero(counts.sum(axis=1) > budget):
         # keep `budget` of the step's droplets, each equally likely, in its own stream
         g = step_generator(seed, ship.index, 0, int(steps[i]), CAP_TAG)
         counts[i] = g.multivariate_hypergeometric(counts[i], budget)
-    emitter, step, index, blocks = [], [], [], []
-    for (i, e), g in gens.items():
-        c = int(counts[i, e])
-        if c:
-            blocks.append(g.random((c, UNIFORMS_PER_DROPLET)))
-            emitter.append(np.full(c, e, np.int64))
-            step.append(np.full(c, steps[i], np.int64))
-            index.append(np.arange(c, dtype=np.int64))
-    if not blocks:
+    drawn = [(i, e) for i, e in live if counts[i, e]]
+    if not drawn:
         empty = np.zeros(0, np.int64)
         return empty, empty, empty, np.zeros((0, UNIFORMS_PER_DROPLET))
-    cat = np.concatenate
-    return cat(emitter), cat(step), cat(index), cat(blocks)
+    blocks = []
+    for i, e in drawn:
+        g = streams.at(e, int(steps[i]))
+        g.random()  # the count's uniform, drawn above
+        blocks.append(g.random((int(counts[i, e]), UNIFORMS_PER_DROPLET)))
+    rows, emitters = (np.array(v, np.int64) for v in zip(*drawn, strict=True))
+    n = counts[rows, emitters]
+    first = np.repeat(np.cumsum(n) - n, n)
+    index = np.arange(int(n.sum()), dtype=np.int64) - first
+    step = np.repeat(steps[rows].astype(np.int64), n)
+    return np.repeat(emitters, n), step, index, np.concatenate(blocks)
 
 
 def _between(lo_hi: tuple[float, float], fraction: np.ndarray) -> np.ndarray:
