@@ -70,3 +70,38 @@ def test_a_run_leaves_the_collector_on_and_nothing_frozen(collector, tmp_path):
     assert main(["run", str(scenario), "-o", str(tmp_path / "out"), "-q"]) == 0
     assert gc.isenabled()
     assert gc.get_freeze_count() == 0
+
+
+def test_the_command_ends_with_every_object_frozen_and_mains_status(collector, monkeypatch):
+    """entry() (the console script, python -m) exits with main's status, every object
+    frozen so the interpreter's last collection has nothing to walk."""
+    from shipwake_cli.cli import app
+
+    made = [_Node() for _ in range(50)]
+    monkeypatch.setattr(app, "main", lambda: 2)
+    with pytest.raises(SystemExit) as stop:
+        app.entry()
+    assert stop.value.code == 2
+    assert gc.get_freeze_count() >= len(made)
+    assert gc.collect() == 0  # nothing left for a collection to walk
+
+
+def test_python_m_runs_and_ends_with_its_status(tmp_path):
+    import subprocess
+    import sys
+
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(
+        "version: 1\ntime: {fps: 24, frames: 2}\n"
+        "domain: {size: [40.0, 40.0], cell: 2.0}\n"
+        "ocean: {tile_size: 40.0, tile_cells: 16}\nships: []\n"
+        "outputs: {usd: {enabled: false}}\n"
+    )
+    out = tmp_path / "out"
+    run = [sys.executable, "-m", "shipwake_cli", "run", str(scenario), "-o", str(out), "-q"]
+    assert subprocess.run(run, capture_output=True).returncode == 0
+    assert (out / "manifest.json").is_file()
+    missing = run.copy()
+    missing[4] = str(tmp_path / "missing.yaml")
+    bad = subprocess.run(missing, capture_output=True, text=True)
+    assert bad.returncode == 2 and "missing.yaml" in bad.stderr

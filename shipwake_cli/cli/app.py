@@ -17,12 +17,13 @@ import signal
 import sys
 from collections.abc import Sequence
 from types import FrameType
+from typing import NoReturn
 
 from shipwake_cli import __version__, faults
 from shipwake_cli.cli.console import Console
 from shipwake_cli.errors import RunError, ScenarioError, Terminated, UsageError
 from shipwake_cli.io.atomic import remove_live_temps
-from shipwake_cli.pipeline.allocator import collector_paused
+from shipwake_cli.pipeline.allocator import collector_paused, spare_final_collection
 
 with collector_paused():  # the commands' imports: numpy, scipy, numba, the library
     from shipwake_cli.cli import commands
@@ -103,6 +104,15 @@ def _one_line(exc: BaseException) -> str:
     lines = [line for line in str(exc).splitlines() if line.strip()]
     more = " (--verbose shows the rest)" if len(lines) > 1 else ""
     return f"{type(exc).__name__}: {lines[0].strip() if lines else ''}{more}"
+
+
+def entry() -> NoReturn:
+    """The ``shipwake`` command and ``python -m shipwake_cli``: :func:`main`, then the
+    process's end without the interpreter's walk over every object
+    (:func:`~shipwake_cli.pipeline.allocator.spare_final_collection`)."""
+    status = main()
+    spare_final_collection()
+    raise SystemExit(status)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

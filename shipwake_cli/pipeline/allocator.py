@@ -1,5 +1,5 @@
 """A run's memory: the C allocator's thresholds, so per-frame arrays reuse freed memory,
-and Python's cyclic collector paused while a run sets up.
+Python's cyclic collector paused while a run sets up, and spared at the process's end.
 
 A frame allocates and frees a few dozen arrays of 4 to 30 MB. glibc's malloc
 hands blocks that large to ``mmap`` and gives them back with ``munmap``, and
@@ -85,3 +85,17 @@ def run_memory() -> Iterator[Callable[[], None]]:
             yield set_up.close  # closing twice closes nothing more
     finally:
         gc.unfreeze()
+
+
+def spare_final_collection() -> None:
+    """For the end of a process: every object frozen, so the interpreter's collection
+    at exit does not walk them.
+
+    A command's objects (numba's types, the library's modules, the run's caches) are
+    a few million; Python's shutdown walks them all and frees their cycles one by
+    one, 0.3 s after a 1024^2 run with the ocean alone and 0.4 s with a ship, for
+    memory the system takes back at once. Objects still die when their last
+    reference goes, and the exit handlers run as before; only cycles left at exit
+    are not finalized. The command's files are closed and renamed before this.
+    """
+    gc.freeze()
