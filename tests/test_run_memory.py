@@ -57,16 +57,22 @@ def test_run_memory_restores_the_collector_when_the_run_fails_in_set_up(collecto
     assert gc.get_freeze_count() == 0
 
 
-def test_a_run_leaves_the_collector_on_and_nothing_frozen(collector, tmp_path):
-    from shipwake_cli.cli.app import main
-
-    scenario = tmp_path / "s.yaml"
+def _tiny_scenario(folder):
+    """A two-frame 16^2 ocean without ships or USD: a run of a fraction of a second."""
+    scenario = folder / "s.yaml"
     scenario.write_text(
         "version: 1\ntime: {fps: 24, frames: 2}\n"
         "domain: {size: [40.0, 40.0], cell: 2.0}\n"
         "ocean: {tile_size: 40.0, tile_cells: 16}\nships: []\n"
         "outputs: {usd: {enabled: false}}\n"
     )
+    return scenario
+
+
+def test_a_run_leaves_the_collector_on_and_nothing_frozen(collector, tmp_path):
+    from shipwake_cli.cli.app import main
+
+    scenario = _tiny_scenario(tmp_path)
     assert main(["run", str(scenario), "-o", str(tmp_path / "out"), "-q"]) == 0
     assert gc.isenabled()
     assert gc.get_freeze_count() == 0
@@ -90,13 +96,7 @@ def test_python_m_runs_and_ends_with_its_status(tmp_path):
     import subprocess
     import sys
 
-    scenario = tmp_path / "s.yaml"
-    scenario.write_text(
-        "version: 1\ntime: {fps: 24, frames: 2}\n"
-        "domain: {size: [40.0, 40.0], cell: 2.0}\n"
-        "ocean: {tile_size: 40.0, tile_cells: 16}\nships: []\n"
-        "outputs: {usd: {enabled: false}}\n"
-    )
+    scenario = _tiny_scenario(tmp_path)
     out = tmp_path / "out"
     run = [sys.executable, "-m", "shipwake_cli", "run", str(scenario), "-o", str(out), "-q"]
     assert subprocess.run(run, capture_output=True).returncode == 0
