@@ -4,9 +4,13 @@
 
 Runs frame 30 of the one-destroyer scenario of ``bench_ships.py`` (half-float
 EXR, shipwake layout), then encodes that frame's five channels with every
-compression, in process with OpenEXR's thread pool on as shipwake runs it,
-and decodes each file back to check it is lossless. Prints the median encode
-time of ``--repeats`` and the size, as a markdown table (docs/outputs.md).
+compression, in process as shipwake runs it (its allocator settings, its
+encoder threads and OpenEXR's), and decodes each file back to check it is
+lossless. Prints the median encode time (wall and processor) of ``--repeats``
+and the size, as a markdown table (docs/outputs.md). ZIP and ZIPS are encoded
+by the library's own encoder (``shipwake_cli.io.exr_zip``); their rows "OpenEXR's
+writer" time the same files from ``OpenEXR.File``, interleaved with them, and
+the bytes are checked equal.
 """
 
 from __future__ import annotations
@@ -26,7 +30,8 @@ from bench_ships import scenario_text
 from bench_vs_blender import REPO, run_shipwake
 
 sys.path.insert(0, str(REPO))
-from shipwake_cli.io import exr
+from shipwake_cli.io import exr, exr_zip
+from shipwake_cli.pipeline.allocator import reuse_freed_memory
 
 
 def frame_image(folder: Path, cells: int) -> exr.ExrImage:
@@ -39,23 +44,32 @@ def frame_image(folder: Path, cells: int) -> exr.ExrImage:
 
 
 def measure(image: exr.ExrImage, repeats: int) -> list[str]:
-    rows = ["| compression | encode, ms (median) | size, MiB | against zip: time, size |",
-            "|---|---:|---:|---|"]  # fmt: skip
-    results = {}
-    for name in exr.COMPRESSIONS:
-        coded = exr.ExrImage(image.header, image.channels, name)
-        times = []
-        for _ in range(repeats):
-            start = time.perf_counter()
-            data = exr.to_bytes(coded)
-            times.append(time.perf_counter() - start)
-        back = exr.from_bytes(data)
+    rows = ["| compression | encode, ms (median) | processor, ms | size, MiB "
+            "| against zip: time, size |", "|---|---:|---:|---:|---|"]  # fmt: skip
+    writers = {name: (name, exr.to_bytes) for name in exr.COMPRESSIONS}
+    for name in exr_zip.LINES_PER_BLOCK:
+        writers[f"{name}, OpenEXR's writer"] = (name, exr.openexr_bytes)
+    times: dict[str, list[tuple[float, float]]] = {label: [] for label in writers}
+    files = {}
+    for _ in range(repeats):  # every writer once per round: the machine's drift hits all alike
+        for label, (name, write) in writers.items():
+            coded = exr.ExrImage(image.header, image.channels, name)
+            wall, cpu = time.perf_counter(), time.process_time()
+            files[label] = write(coded)
+            times[label].append((time.perf_counter() - wall, time.process_time() - cpu))
+    for label, (name, _) in writers.items():
+        back = exr.from_bytes(files[label])
         for channel, values in image.channels.items():
             np.testing.assert_array_equal(back.channels[channel], values)
-        results[name] = (statistics.median(times), len(data) / 2**20)
-    t0, s0 = results["zip"]
-    for name, (t, s) in results.items():
-        rows.append(f"| `{name}` | {1e3 * t:.0f} | {s:.2f} | {t / t0:.2f}x, {s / s0:.2f}x |")
+        assert files[label] == files[name], f"{label}: not the same bytes"
+    z_wall = statistics.median(w for w, _ in times["zip"])
+    z_size = len(files["zip"]) / 2**20
+    for label in writers:
+        wall = statistics.median(w for w, _ in times[label])
+        cpu = statistics.median(c for _, c in times[label])
+        size = len(files[label]) / 2**20
+        rows.append(f"| `{label}` | {1e3 * wall:.0f} | {1e3 * cpu:.0f} | {size:.2f} | "
+                    f"{wall / z_wall:.2f}x, {size / z_size:.2f}x |")  # fmt: skip
     return rows
 
 
@@ -66,6 +80,7 @@ def main() -> None:
     args = parser.parse_args()
     with tempfile.TemporaryDirectory(prefix="bench-exr-") as tmp:
         image = frame_image(Path(tmp), args.cells)
+    reuse_freed_memory()  # as a run does: each frame's arrays reuse the last one's pages
     print(f"{os.cpu_count()} cores; load average {os.getloadavg()}; {args.cells}^2 cells, "
           f"channels {', '.join(image.channels)}")  # fmt: skip
     print("\n".join(measure(image, args.repeats)))

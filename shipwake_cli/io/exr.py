@@ -16,7 +16,10 @@ seconds), ``shipwake:frame`` (int), ``shipwake:version`` (string),
 ``shipwake:scenario`` (the scenario hash, string).
 
 :func:`encode_frame` and :func:`to_bytes` never touch the file system; the
-writer puts the bytes in place atomically (temp file, then rename).
+writer puts the bytes in place atomically (temp file, then rename). ZIP and
+ZIPS files are encoded by :mod:`shipwake_cli.io.exr_zip` (OpenEXR's bytes, its
+deflate, the rest of the work compiled and on threads), other compressions by
+OpenEXR's own writer.
 """
 
 from __future__ import annotations
@@ -33,6 +36,7 @@ import numpy as np
 import OpenEXR
 
 from shipwake_cli.frame import SURFACE_CHANNELS, Frame
+from shipwake_cli.io import exr_zip
 from shipwake_cli.io.half import to_half
 from shipwake_cli.physics.threads import usable_cores
 
@@ -96,6 +100,39 @@ def encode_frame(
     return ExrImage(frame_header(frame, version, scenario_hash), channels, compression)
 
 
+def to_bytes(image: ExrImage) -> bytes:
+    """The EXR file of ``image`` (scanline, its compression) as bytes."""
+    return to_bytes_many([image])[0]
+
+
+def to_bytes_many(images: Sequence[ExrImage]) -> list[bytes]:
+    """Several EXR files' bytes, compressed side by side on the machine's cores.
+
+    ZIP and ZIPS files are encoded by :mod:`shipwake_cli.io.exr_zip` (every block of
+    every file on its threads; OpenEXR's bytes), the rest by OpenEXR's writer, whose
+    encoder releases the GIL, on threads.
+    """
+    zipped = [
+        (_header(image), image.channels, image.compression)
+        if exr_zip.encodable(_header(image), image.channels, image.compression)
+        else None
+        for image in images
+    ]
+    encoded = iter(exr_zip.encode_many([z for z in zipped if z is not None]))
+    others = [image for image, z in zip(images, zipped, strict=True) if z is None]
+    if len(others) < 2:
+        written = iter([openexr_bytes(image) for image in others])
+    else:
+        with ThreadPoolExecutor(min(len(others), os.cpu_count() or 1)) as pool:
+            written = iter(list(pool.map(openexr_bytes, others)))
+    return [next(encoded) if z is not None else next(written) for z in zipped]
+
+
+def _header(image: ExrImage) -> dict[str, Any]:
+    """The image's own attributes (a read image's "compression" name left out)."""
+    return {k: v for k, v in image.header.items() if k != "compression"}
+
+
 _POOL_SET = False
 
 
@@ -124,11 +161,11 @@ def _encoder_threads() -> None:
             return
 
 
-def to_bytes(image: ExrImage) -> bytes:
-    """The EXR file of ``image`` (scanline, its compression) as bytes."""
+def openexr_bytes(image: ExrImage) -> bytes:
+    """The EXR file of ``image`` as OpenEXR's own writer makes it (any compression)."""
     _encoder_threads()
     header = {
-        **image.header,  # a read image's "compression" name is replaced by the image's own
+        **_header(image),
         "compression": COMPRESSIONS[image.compression],
         "type": OpenEXR.scanlineimage,
     }
@@ -136,18 +173,6 @@ def to_bytes(image: ExrImage) -> bytes:
     # a copy: OpenEXR.File replaces the arrays of the dict it is given with Channel objects
     OpenEXR.File(header, dict(image.channels)).write(stream)
     return stream.getvalue()
-
-
-def to_bytes_many(images: Sequence[ExrImage]) -> list[bytes]:
-    """Several EXR files' bytes, compressed side by side on the machine's cores.
-
-    OpenEXR's encoder releases the GIL, so threads run it in parallel; each
-    file's bytes are those :func:`to_bytes` gives.
-    """
-    if len(images) < 2:
-        return [to_bytes(image) for image in images]
-    with ThreadPoolExecutor(min(len(images), os.cpu_count() or 1)) as pool:
-        return list(pool.map(to_bytes, images))
 
 
 def from_bytes(data: bytes, *, header_only: bool = False) -> ExrImage:

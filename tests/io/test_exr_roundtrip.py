@@ -25,7 +25,8 @@ class TestExrRoundTrip(WriterRoundTrip):
 
 
 def test_encoder_threads_change_no_byte():
-    # OpenEXR's thread pool compresses line blocks side by side: the same file
+    # OpenEXR's thread pool compresses line blocks side by side: the same file (its writer
+    # makes the RLE and PIZ files, and is what the library's ZIP encoder is compared with)
     import ctypes
 
     import OpenEXR
@@ -45,7 +46,7 @@ def test_encoder_threads_change_no_byte():
     files = []
     for count in (0, 3):
         setter(ctypes.c_int(count))
-        files.append(exr.to_bytes(image))
+        files.append(exr.openexr_bytes(image))
     setter(ctypes.c_int(2))
     assert files[0] == files[1]
 
