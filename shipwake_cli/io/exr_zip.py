@@ -58,6 +58,8 @@ Header = Mapping[str, Any]
 Channels = Mapping[str, np.ndarray]
 Image = tuple[Header, Channels, str]
 """An image to encode: header attributes, named (ny, nx) channels, compression name."""
+Block = np.ndarray
+"""A block's stored bytes: (n,) uint8."""
 
 _JOB_BYTES = 128 * 1024
 """Bytes of blocks a thread deflates at a time: a ZIP block of 16 lines of 1024 pixels of
@@ -186,34 +188,34 @@ def _prefilter(raw: np.ndarray, block_bytes: int, out: np.ndarray) -> None:
     zip_prefilter(raw.view(np.uint16), block_bytes // 2, out)
 
 
-def _deflate_blocks(job: tuple[np.ndarray, np.ndarray, list[tuple[int, int]]]) -> list[bytes]:
+def _deflate_blocks(job: tuple[np.ndarray, np.ndarray, list[tuple[int, int]]]) -> list[Block]:
     """Blocks' stored bytes: each block's pre-filtered bytes deflated, or the packed block
-    where that is no smaller (as OpenEXR stores it)."""
+    where that is no smaller (as OpenEXR stores it). Views, copied once, into the file."""
     raw, filtered, spans = job
-    largest = max(b - a for a, b in spans)
-    capacity = largest + largest // 64 + 4096  # libdeflate's zlib bound: n + 5 n / 16384 + 11
-    out = np.empty(capacity, np.uint8)
     size = ctypes.c_size_t(0)
     deflate = _deflate_function()
-    stored = []
+    stored: list[Block] = []
     for a, b in spans:
         n = b - a
+        capacity = n + n // 64 + 4096  # libdeflate's zlib bound: n + 5 n / 16384 + 11
+        out = np.empty(capacity, np.uint8)
         code = deflate(None, -1, filtered.ctypes.data + a, n, out.ctypes.data, capacity,
                        ctypes.byref(size))  # fmt: skip
         if code != 0:
             raise RuntimeError(f"OpenEXR could not deflate a block of {n} bytes (error {code})")
-        stored.append(raw[a:b].tobytes() if size.value >= n else out[: size.value].tobytes())
+        stored.append(raw[a:b] if size.value >= n else out[: size.value])
     return stored
 
 
-def _file(header: bytes, lines: int, blocks: list[bytes]) -> bytes:
+def _file(header: bytes, lines: int, blocks: list[Block]) -> bytes:
     """Header, the table of block offsets, then each block after its first line and size."""
     position = len(header) + 8 * len(blocks)
     offsets = []
-    for data in blocks:
+    framed: list[bytes | Block] = []
+    for i, data in enumerate(blocks):
         offsets.append(position)
-        position += 8 + len(data)
-    framed = [struct.pack("<ii", i * lines, len(data)) + data for i, data in enumerate(blocks)]
+        position += 8 + data.size
+        framed += [struct.pack("<ii", i * lines, data.size), data]
     return b"".join([header, struct.pack(f"<{len(offsets)}Q", *offsets), *framed])
 
 
