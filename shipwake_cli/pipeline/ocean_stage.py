@@ -203,9 +203,10 @@ class OceanStage:
     ) -> HeightRows:
         """The tile's height at ``key``, with ``rows`` (if any) transformed already."""
         t_s, k_cut, shift = key
-        if shift is not None:
-            h_t = self.tile.spectrum_at(t_s) if spectrum is None else spectrum
-            heights = self.tile.height_rows(t_s, None, workers, self.tile.shifted(h_t, shift))
+        if shift is not None and spectrum is None:
+            heights = self.tile.shifted_height_rows(t_s, shift, workers)
+        elif shift is not None:
+            heights = self.tile.height_rows(t_s, None, workers, self.tile.shifted(spectrum, shift))
         else:
             heights = self.tile.height_rows(t_s, k_cut, workers, spectrum)
         if rows is not None:

@@ -287,6 +287,9 @@ def test_height_rows_on_demand_are_the_whole_transforms_bits(cells, shift, cut):
     everything = rows.rows(np.arange(cells))
     np.testing.assert_array_equal(everything.view(np.uint32), whole.view(np.uint32))
     assert float(whole.std()) > 0.01
+    if shift is not None:  # the look-back's path: spectrum, shift and factor in one pass
+        fused = tile.shifted_height_rows(t, shift, 1).rows(np.arange(cells))
+        np.testing.assert_array_equal(fused.view(np.uint32), whole.view(np.uint32))
 
 
 def test_world_normals_of_a_plane_and_of_a_gerstner_wave():

@@ -1,6 +1,8 @@
 """The compiled spectrum at a time is its numpy definition, bit for bit: times of both
 signs, zero, large and not finite; seas with and without choppiness, a loop period, a
-finite depth; the products' signed zeros, underflow and overflow."""
+finite depth; the products' signed zeros, underflow and overflow. The look-back's
+spectrum at shifted samples (the shift and the height's factor in the same pass,
+block by block) is numpy's ``ones * (spectrum * factor)``, bit for bit."""
 
 from __future__ import annotations
 
@@ -92,3 +94,51 @@ def test_products_of_infinities_and_nan_are_nan_where_numpys_are():
     assert nan.any()
     assert np.array_equal(np.isnan(got.real) | np.isnan(got.imag), nan)
     assert _same(got[~nan], expected[~nan])  # NaN's payloads aside
+
+
+def _shifted_numpy(tile: OceanTile, t: float, factor: np.ndarray) -> np.ndarray:
+    """What the height's transform at shifted samples took before: numpy's products."""
+    spectrum = ts.spectrum_numpy(tile._omega, tile._sum, tile._diff, t)
+    return np.ones_like(factor) * (spectrum * factor)
+
+
+@pytest.mark.parametrize("sea", sorted(SEAS))
+def test_shifted_height_spectrum_is_numpys_products_bit_for_bit(sea):
+    tile = OceanTile(SEAS[sea])
+    assert ts.numpy_products_fused()  # numpy's SIMD loop on processors with FMA
+    for shift in ((0.09765625, 0.09765625), (0.3, -0.7), (-12.5, 40.0)):
+        factor = tile.shift_factor(shift)  # 0 on the Nyquist row and column: signed zeros
+        for t in [*TIMES[:6], 123.456]:
+            got = ts.shifted_height_spectrum(tile._omega, tile._sum, tile._diff, t, factor)
+            assert _same(got, _shifted_numpy(tile, t, factor)), (shift, t)
+
+
+def test_shifted_height_spectrum_blocks_and_their_tail(monkeypatch):
+    """Blocks of any size, the last one short, give the whole array's bits."""
+    tile = OceanTile(SEAS["jonswap, shallow, looped"])  # 64 x 33 modes
+    factor = tile.shift_factor((1.25, -0.5))
+    expected = _shifted_numpy(tile, 2.5, factor)
+    for block in (1, 7, 1000, 2112, 10**6):
+        monkeypatch.setattr(ts, "BLOCK_MODES", block)
+        got = ts.shifted_height_spectrum(tile._omega, tile._sum, tile._diff, 2.5, factor)
+        assert _same(got, expected), block
+
+
+def test_shifted_height_spectrum_where_numpys_products_are_not_fused(monkeypatch):
+    """On a processor where numpy's complex products round twice, numpy's own are taken."""
+    tile = OceanTile(SEAS["phillips, choppy"])
+    factor = tile.shift_factor((0.3, 0.7))
+    monkeypatch.setattr(ts, "numpy_products_fused", lambda: False)
+    got = ts.shifted_height_spectrum(tile._omega, tile._sum, tile._diff, -4.0, factor)
+    assert _same(got, _shifted_numpy(tile, -4.0, factor))
+
+
+def test_complex_products_round_once_as_numpys_signed_zeros_and_underflow_included():
+    from shipwake_cli.physics.ocean.time_spectrum_kernels import times_into
+
+    values = np.array([0.0, -0.0, 1e-30, -1e-30, 1e-44, 3.0, -2.5e38, 0.7, 1.0], np.float32)
+    a, b, _, _ = _special(values)
+    got = np.empty_like(a)
+    times_into(a, b, got)
+    with np.errstate(all="ignore"):
+        assert _same(got, a * b)

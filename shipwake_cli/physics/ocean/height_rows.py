@@ -17,9 +17,10 @@ import numpy as np
 import scipy.fft
 
 
-def column_pass(spectrum: np.ndarray, workers: int = 1) -> np.ndarray:
-    """The first pass of the tile's inverse transform: (N, N/2 + 1) complex64, unscaled."""
-    return scipy.fft.ifft(spectrum, axis=0, norm="forward", workers=workers)
+def column_pass(spectrum: np.ndarray, workers: int = 1, overwrite: bool = False) -> np.ndarray:
+    """The first pass of the tile's inverse transform: (N, N/2 + 1) complex64, unscaled;
+    ``overwrite``: in ``spectrum``'s memory (the same bits)."""
+    return scipy.fft.ifft(spectrum, axis=0, norm="forward", workers=workers, overwrite_x=overwrite)
 
 
 class HeightRows:

@@ -453,12 +453,16 @@ class OceanTile:
         :meth:`fields`); each shift's factor is computed once."""
         if shift_m == (0.0, 0.0):
             return spectrum
+        return spectrum * self._shift_factor(shift_m)
+
+    def _shift_factor(self, shift_m: tuple[float, float]) -> np.ndarray:
+        """:meth:`shift_factor`, computed once for each of the last few shifts."""
         factor = self._shift_factors.get(shift_m)
         if factor is None:
             if len(self._shift_factors) > 3:
                 self._shift_factors.clear()
             factor = self._shift_factors[shift_m] = self.shift_factor(shift_m)
-        return spectrum * factor
+        return factor
 
     def shift_factor(self, shift_m: tuple[float, float]) -> np.ndarray:
         """``exp(i k . s)`` on the half plane, 0 on the Nyquist row and column,
@@ -505,6 +509,21 @@ class OceanTile:
         (:mod:`~shipwake_cli.physics.ocean.height_rows`)."""
         batch = self._batch(t_s, (0,), max_wavenumber_rad_m, spectrum)
         return HeightRows(column_pass(batch[0], workers), self.cells)
+
+    def shifted_height_rows(
+        self, t_s: float, shift_m: tuple[float, float], workers: int = 1
+    ) -> HeightRows:
+        """``height_rows(t_s, None, workers, shifted(spectrum_at(t_s), shift_m))``, the same
+        bits, with the spectrum, its shift and the height's factor made in one pass
+        (:func:`~shipwake_cli.physics.ocean.time_spectrum.shifted_height_spectrum`) and the
+        columns transformed in its memory."""
+        if self.h0 is None or shift_m == (0.0, 0.0):
+            spectrum = self.shifted(self.spectrum_at(t_s), shift_m)
+            return self.height_rows(t_s, None, workers, spectrum)
+        spectrum = time_spectrum.shifted_height_spectrum(
+            self._omega, self._sum, self._diff, t_s, self._shift_factor(shift_m)
+        )
+        return HeightRows(column_pass(spectrum, workers, overwrite=True), self.cells)
 
     def _batch(
         self,

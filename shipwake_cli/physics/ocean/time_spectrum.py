@@ -17,14 +17,28 @@ the same bits:
   is then an exact zero, each part rounds once, which the compiled pass does
   too (signed zeros and underflow included: tested).
 
-``tests/physics/test_time_spectrum.py`` compares the two bit for bit.
+:func:`shifted_height_spectrum` is what the height's transform at shifted samples
+multiplies next (``ones * (spectrum * factor)``: the shift, then the height's
+spectral factor), in the same pass, block by block so the phases, cosines and
+sines stay in the processor's cache: the same bits where numpy's complex
+products are fused multiply-adds (checked once per process), and numpy's own
+products elsewhere. The spray's look-back computes 96 of these at a run's first
+frame, two threads at once, where the six passes over 4 MB arrays were bound by
+memory.
+
+``tests/physics/test_time_spectrum.py`` compares them bit for bit.
 """
 
 from __future__ import annotations
 
+from functools import cache
+
 import numpy as np
 
 TWO_PI = 2.0 * np.pi
+BLOCK_MODES = 32768
+"""Modes per block of :func:`shifted_height_spectrum`: its arrays' blocks, 1.5 MB, fit a
+core's cache."""
 
 
 def spectrum_numpy(
@@ -58,4 +72,52 @@ def spectrum(
     out = np.empty(omega.shape, np.complex64)
     parts = (np.ascontiguousarray(p).reshape(-1) for p in (cos_part, sin_part))
     combine_into(*parts, cosine, sine, out.reshape(-1))
+    return out
+
+
+@cache
+def numpy_products_fused() -> bool:
+    """Whether numpy multiplies complex64 arrays with fused multiply-adds here (its SIMD
+    loop on processors with FMA), as the compiled products do: checked on values whose
+    products round differently unfused, and on an array with a tail."""
+    from shipwake_cli.physics.ocean.time_spectrum_kernels import times_into
+
+    rng = np.random.default_rng(0)
+    a, b = (
+        (rng.standard_normal(67) + 1j * rng.standard_normal(67)).astype(np.complex64)
+        for _ in range(2)
+    )
+    out = np.empty_like(a)
+    times_into(a, b, out)
+    return bool(np.array_equal((a * b).view(np.uint32), out.view(np.uint32)))
+
+
+def shifted_height_spectrum(
+    omega: np.ndarray,
+    cos_part: np.ndarray,
+    sin_part: np.ndarray,
+    t_s: float,
+    factor: np.ndarray,
+) -> np.ndarray:
+    """``ones * (spectrum(omega, cos_part, sin_part, t_s) * factor)``, the same bits.
+
+    factor : (N, M) complex64, the shift's spectral factor. Returns (N, M) complex64:
+    the spectrum the height's transform at shifted samples takes.
+    """
+    if not numpy_products_fused():
+        return np.ones_like(factor) * (spectrum(omega, cos_part, sin_part, t_s) * factor)
+    from shipwake_cli.physics.ocean.time_spectrum_kernels import combine_shifted_into, phases_into
+
+    w, s, d, f = (np.ascontiguousarray(a).reshape(-1) for a in (omega, cos_part, sin_part, factor))
+    out = np.empty(omega.shape, np.complex64)
+    flat = out.reshape(-1)
+    phase = np.empty(min(BLOCK_MODES, len(w)), np.float32)
+    cosine = np.empty_like(phase)
+    for start in range(0, len(w), BLOCK_MODES):
+        block = slice(start, min(start + BLOCK_MODES, len(w)))
+        p, c = phase[: block.stop - start], cosine[: block.stop - start]
+        phases_into(w[block], float(t_s), TWO_PI, p)
+        np.cos(p, out=c)
+        np.sin(p, out=p)
+        combine_shifted_into(s[block], d[block], c, p, f[block], flat[block])
     return out
