@@ -1,4 +1,5 @@
-"""A run pauses Python's cyclic collector while it sets up, and leaves it as it was."""
+"""A run pauses Python's cyclic collector while it sets up, and leaves it as it was; it
+puts numpy's arrays on ordinary pages unless the environment says otherwise."""
 
 from __future__ import annotations
 
@@ -6,7 +7,12 @@ import gc
 
 import pytest
 
-from shipwake_cli.pipeline.allocator import collector_paused, run_memory
+from shipwake_cli.pipeline.allocator import (
+    arrays_on_small_pages,
+    collector_paused,
+    madvise_hugepage_setter,
+    run_memory,
+)
 
 
 @pytest.fixture
@@ -55,6 +61,21 @@ def test_run_memory_restores_the_collector_when_the_run_fails_in_set_up(collecto
         raise RuntimeError("set-up failed")
     assert gc.isenabled()
     assert gc.get_freeze_count() == 0
+
+
+def test_a_run_puts_numpys_arrays_on_small_pages_unless_numpys_variable_is_set(monkeypatch):
+    setter = madvise_hugepage_setter()
+    assert setter is not None  # numpy 1.26 to 2.x have it
+    monkeypatch.delenv("NUMPY_MADVISE_HUGEPAGE", raising=False)
+    was = setter(True)
+    try:
+        with run_memory():
+            assert setter(True) is False  # the run turned numpy's huge pages off
+        monkeypatch.setenv("NUMPY_MADVISE_HUGEPAGE", "1")
+        assert not arrays_on_small_pages()
+        assert setter(True) is True  # left as numpy had it
+    finally:
+        setter(was)
 
 
 def _tiny_scenario(folder):

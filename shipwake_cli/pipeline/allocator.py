@@ -10,6 +10,16 @@ a second of system time for 24 frames (220 000 page faults). Blocks up to
 kept at the heap's top, let the next frame reuse the pages: the same bytes,
 a fifth of the faults, no more resident memory (measured). Elsewhere than
 glibc nothing is done.
+
+numpy also asks the kernel for transparent huge pages (2 MiB) for every array
+of 4 MiB or more. The kernel then zeroes each huge page whole at its first
+touch, also where an array is written in parts (the look-back's tile heights,
+of which the droplets read a few hundred rows) and in each thread's own heap.
+A run's arrays are reused frame after frame, so the huge pages buy little; a
+run turns them off for numpy's arrays (:func:`arrays_on_small_pages`), unless
+``NUMPY_MADVISE_HUGEPAGE`` is set: a 24-frame 1024^2 run with a destroyer
+spent 0.74 s of system time instead of 1.26 s, the ocean alone 0.47 instead of
+0.64 (medians of five, interleaved).
 """
 
 from __future__ import annotations
@@ -17,6 +27,7 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 import gc
+import os
 from collections.abc import Callable, Iterator
 from contextlib import ExitStack, contextmanager
 
@@ -49,6 +60,29 @@ def reuse_freed_memory() -> bool:
     return ok
 
 
+def arrays_on_small_pages() -> bool:
+    """numpy's arrays on the system's ordinary pages from now on in this process (numpy's
+    ``madvise(MADV_HUGEPAGE)`` off), unless ``NUMPY_MADVISE_HUGEPAGE`` is set, which
+    numpy honours itself; whether done. Memory only: no value changes."""
+    setter = madvise_hugepage_setter()
+    if "NUMPY_MADVISE_HUGEPAGE" in os.environ or setter is None:
+        return False
+    setter(False)
+    return True
+
+
+def madvise_hugepage_setter() -> Callable[[bool], bool] | None:
+    """numpy's ``_set_madvise_hugepage`` (it returns the setting it replaces), or None."""
+    try:
+        from numpy._core.multiarray import _set_madvise_hugepage  # numpy 2
+    except ImportError:
+        try:
+            from numpy.core.multiarray import _set_madvise_hugepage  # numpy 1.26
+        except ImportError:
+            return None
+    return _set_madvise_hugepage
+
+
 @contextmanager
 def collector_paused() -> Iterator[None]:
     """Python's cyclic collector off inside; on leaving, the objects made so far frozen
@@ -71,14 +105,16 @@ def collector_paused() -> Iterator[None]:
 
 @contextmanager
 def run_memory() -> Iterator[Callable[[], None]]:
-    """The memory of a run: :func:`reuse_freed_memory`, and the cyclic collector paused
-    (:func:`collector_paused`) while the run sets up (its compiled kernels loaded, tile
-    and tracks built: 0.1 s of collections finding nothing), until it calls the function
+    """The memory of a run: :func:`reuse_freed_memory`, :func:`arrays_on_small_pages`,
+    and the cyclic collector paused (:func:`collector_paused`) while the run sets up
+    (its compiled kernels loaded, tile and tracks built: 0.1 s of collections finding
+    nothing), until it calls the function
     this yields. The objects made so far are then frozen, and unfrozen when the run
     leaves, so a process that runs again collects them as usual. Process-wide, as the
     collector is.
     """
     reuse_freed_memory()
+    arrays_on_small_pages()
     try:
         with ExitStack() as set_up:
             set_up.enter_context(collector_paused())
