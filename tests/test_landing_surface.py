@@ -157,3 +157,68 @@ def test_distinct_cells_are_numpys_unique_of_the_flat_index(count, spread):
     cells, inverse = np.unique(rows * 9000 + cols, return_inverse=True)
     np.testing.assert_array_equal(got_rows * 9000 + got_cols, cells)
     np.testing.assert_array_equal(where, inverse)
+
+
+def _surface_of(grid):
+    """A LandingSurface over a field of float32 heights (with signed zeros), recording the
+    cells each call evaluates."""
+    rng = np.random.default_rng(3)
+    field = rng.normal(0.0, 1.0, grid.shape).astype(np.float32)
+    field[::7, ::5] = 0.0
+    field[3::11, ::3] = -0.0
+    asked = []
+
+    def at_cells(frame, rows, cols):
+        asked.append((rows.copy(), cols.copy()))
+        return field[rows, cols]
+
+    return LandingSurface(grid, at_cells), asked
+
+
+def _points(grid, rng, n, spread_m):
+    x0, y0 = grid.origin_m
+    cx = x0 + 0.5 * grid.nx * grid.cell_m[0]
+    cy = y0 + 0.5 * grid.ny * grid.cell_m[1]
+    x = cx + rng.uniform(-spread_m, spread_m, n)
+    y = cy + rng.uniform(-spread_m, spread_m, n)
+    # cell centres exactly, both edges, outside the grid (clamped), a negative zero index
+    x[:4] = [x0, x0 + 3 * grid.cell_m[0], x0 + (grid.nx - 1) * grid.cell_m[0], x0 - 50.0]
+    y[:4] = [y0, y0 + 5 * grid.cell_m[1], y0 + 1e6, y0 + (grid.ny - 1) * grid.cell_m[1]]
+    x[4] = x0 - 0.0
+    return x, y
+
+
+@pytest.mark.parametrize(("n", "spread_m"), [(1, 1.0), (37, 5.0), (5000, 30.0), (800, 1e4)])
+def test_compiled_landing_sampler_is_its_numpy_definition_bit_for_bit(n, spread_m):
+    from shipwake_cli.grid import Grid
+
+    for grid in (Grid.from_domain((10.0, -4.0), (200.0, 120.0), 0.5),
+                 Grid.from_domain((0.0, 0.0), (3.0, 1.0), 1.0)):  # fmt: skip
+        rng = np.random.default_rng(n)
+        x, y = _points(grid, rng, max(n, 5), spread_m)
+        surface, asked = _surface_of(grid)
+        definition = surface._sample_numpy
+        # cells in a small window (a small grid, or many points near one place, as droplets
+        # near their hull): the compiled passes; else the definition, which then sorts
+        if grid.nx < 10 or (n >= 1000 and spread_m < 100):
+            surface._sample_numpy = None
+        got = surface(7, x, y)
+        cells_compiled = asked[-1]
+        expected = definition(7, x, y)
+        assert got.dtype == expected.dtype == np.float64
+        np.testing.assert_array_equal(got.view(np.uint64), expected.view(np.uint64))
+        for a, b in zip(cells_compiled, asked[-1], strict=True):  # the same cells, in order
+            np.testing.assert_array_equal(a, b)
+        assert surface.computed == 1
+
+
+def test_landing_sampler_of_no_points_and_of_points_far_apart():
+    """No points, and points whose cells' window is large (the definition sorts them)."""
+    from shipwake_cli.grid import Grid
+
+    grid = Grid.from_domain((0.0, 0.0), (400.0, 400.0), 0.5)
+    surface, _ = _surface_of(grid)
+    assert surface(1, np.zeros(0), np.zeros(0)).shape == (0,)
+    x, y = np.array([-190.0, 190.0]), np.array([-190.0, 190.0])
+    got, expected = surface(1, x, y), surface._sample_numpy(1, x, y)
+    np.testing.assert_array_equal(got.view(np.uint64), expected.view(np.uint64))

@@ -111,16 +111,49 @@ class LandingSurface:
         """Nothing to keep: every frame is evaluated at its cells (the cache's interface)."""
 
     def __call__(self, frame: int, x_m: np.ndarray, y_m: np.ndarray) -> np.ndarray:
-        """Bilinear height at world points (clamped to the grid's edge outside it), metres;
-        the arithmetic of :meth:`Grid.sample_bilinear`."""
+        """Bilinear height at world points (clamped to the grid's edge outside it), metres:
+        :meth:`_sample_numpy`'s bits, its taps, cells and blend in compiled passes
+        (:mod:`~shipwake_cli.pipeline.landing_kernels`) where the points are finite and
+        their cells' window is small (droplets sit near their hull)."""
+        from shipwake_cli.pipeline import landing_kernels as kernels
+
+        g = self.grid
+        x, y = (np.ascontiguousarray(v, np.float64).reshape(-1) for v in (x_m, y_m))
+        n = len(x)
+        r0, c0 = np.empty(n, np.int64), np.empty(n, np.int64)
+        fr, fc = np.empty(n), np.empty(n)
+        (ox, oy), (sx, sy) = g.origin_m, g.cell_m
+        finite, r_lo, r_hi, c_lo, c_hi = kernels.taps_into(
+            x, y, float(ox), float(oy), float(sx), float(sy), g.ny, g.nx, r0, c0, fr, fc
+        )
+        width = c_hi - c_lo + 1
+        size = (r_hi - r_lo + 1) * width
+        if n == 0 or not finite or size > 16 * 4 * n + 4096:  # as distinct_cells sorts
+            return self._sample_numpy(frame, x_m, y_m)
+        marked = np.zeros(size, bool)
+        kernels.mark_taps(r0, c0, g.ny, g.nx, r_lo, c_lo, width, marked)
+        ids = np.flatnonzero(marked)
+        index = np.empty(size, np.int64)
+        index[ids] = np.arange(len(ids))
+        values = self._evaluate(frame, ids // width + r_lo, ids % width + c_lo)
+        out = np.empty(n)
+        kernels.blend_into(values, index, r0, c0, fr, fc, g.ny, g.nx, r_lo, c_lo, width, out)
+        return out
+
+    def _sample_numpy(self, frame: int, x_m: np.ndarray, y_m: np.ndarray) -> np.ndarray:
+        """The definition: the arithmetic of :meth:`Grid.sample_bilinear` at the distinct
+        cells of the points' taps."""
         g = self.grid
         r0, r1, c0, c1, fr, fc = g.bilinear_taps(x_m, y_m)
         rows, cols, where = distinct_cells(np.concatenate([r0, r0, r1, r1]),
                                            np.concatenate([c0, c1, c0, c1]))  # fmt: skip
+        values = self._evaluate(frame, rows, cols)[where].reshape(4, -1)
+        return bilinear(*values, fr, fc)
+
+    def _evaluate(self, frame: int, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         self.cells_evaluated += len(rows)
         self._frames_evaluated.add(frame)
-        values = self._at_cells(frame, rows, cols)[where].reshape(4, -1)
-        return bilinear(*values, fr, fc)
+        return self._at_cells(frame, rows, cols)
 
 
 def distinct_cells(rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, ...]:
