@@ -70,9 +70,12 @@ def test_a_run_puts_numpys_arrays_on_small_pages_unless_numpys_variable_is_set(m
     was = setter(True)
     try:
         with run_memory():
-            assert setter(True) is False  # the run turned numpy's huge pages off
+            inside = setter(False)  # what the run set (setting it again changes nothing)
+        after = setter(True)
+        assert inside is False  # the run turned numpy's huge pages off
+        assert after is True  # and left them as they were
         monkeypatch.setenv("NUMPY_MADVISE_HUGEPAGE", "1")
-        assert not arrays_on_small_pages()
+        assert arrays_on_small_pages() is None
         assert setter(True) is True  # left as numpy had it
     finally:
         setter(was)

@@ -60,15 +60,15 @@ def reuse_freed_memory() -> bool:
     return ok
 
 
-def arrays_on_small_pages() -> bool:
+def arrays_on_small_pages() -> bool | None:
     """numpy's arrays on the system's ordinary pages from now on in this process (numpy's
     ``madvise(MADV_HUGEPAGE)`` off), unless ``NUMPY_MADVISE_HUGEPAGE`` is set, which
-    numpy honours itself; whether done. Memory only: no value changes."""
+    numpy honours itself; the setting it replaced (None: nothing done). Memory only: no
+    value changes."""
     setter = madvise_hugepage_setter()
     if "NUMPY_MADVISE_HUGEPAGE" in os.environ or setter is None:
-        return False
-    setter(False)
-    return True
+        return None
+    return bool(setter(False))
 
 
 def madvise_hugepage_setter() -> Callable[[bool], bool] | None:
@@ -110,17 +110,20 @@ def run_memory() -> Iterator[Callable[[], None]]:
     (its compiled kernels loaded, tile and tracks built: 0.1 s of collections finding
     nothing), until it calls the function
     this yields. The objects made so far are then frozen, and unfrozen when the run
-    leaves, so a process that runs again collects them as usual. Process-wide, as the
-    collector is.
+    leaves, so a process that runs again collects them as usual; numpy's pages are as
+    they were when it leaves. Process-wide, as the collector is.
     """
     reuse_freed_memory()
-    arrays_on_small_pages()
+    pages_were = arrays_on_small_pages()
     try:
         with ExitStack() as set_up:
             set_up.enter_context(collector_paused())
             yield set_up.close  # closing twice closes nothing more
     finally:
         gc.unfreeze()
+        setter = madvise_hugepage_setter()
+        if pages_were is not None and setter is not None:
+            setter(pages_were)
 
 
 def spare_final_collection() -> None:
