@@ -26,9 +26,7 @@ from __future__ import annotations
 
 import ctypes
 import io
-import os
 from collections.abc import Sequence
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Any
 
@@ -38,7 +36,7 @@ import OpenEXR
 from shipwake_cli.frame import SURFACE_CHANNELS, Frame
 from shipwake_cli.io import exr_zip
 from shipwake_cli.io.half import to_half
-from shipwake_cli.physics.threads import usable_cores
+from shipwake_cli.physics.threads import in_parallel, usable_cores
 
 HEADER_KEYS = (
     "shipwake:origin",
@@ -112,19 +110,11 @@ def to_bytes_many(images: Sequence[ExrImage]) -> list[bytes]:
     every file on its threads; OpenEXR's bytes), the rest by OpenEXR's writer, whose
     encoder releases the GIL, on threads.
     """
-    zipped = [
-        (_header(image), image.channels, image.compression)
-        if exr_zip.encodable(_header(image), image.channels, image.compression)
-        else None
-        for image in images
-    ]
+    asked = [(_header(image), image.channels, image.compression) for image in images]
+    zipped = [z if exr_zip.encodable(*z) else None for z in asked]
     encoded = iter(exr_zip.encode_many([z for z in zipped if z is not None]))
     others = [image for image, z in zip(images, zipped, strict=True) if z is None]
-    if len(others) < 2:
-        written = iter([openexr_bytes(image) for image in others])
-    else:
-        with ThreadPoolExecutor(min(len(others), os.cpu_count() or 1)) as pool:
-            written = iter(list(pool.map(openexr_bytes, others)))
+    written = iter(in_parallel(openexr_bytes, others, "shipwake-openexr", most_threads=None))
     return [next(encoded) if z is not None else next(written) for z in zipped]
 
 

@@ -31,15 +31,13 @@ import ctypes
 import math
 import struct
 import sys
-import threading
 from collections.abc import Mapping, Sequence
-from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
 import numpy as np
 import OpenEXR
 
-from shipwake_cli.physics.threads import usable_cores
+from shipwake_cli.physics.threads import in_parallel
 
 LINES_PER_BLOCK = {"zip": 16, "zips": 1}
 _COMPRESSION_CODE = {"zip": 3, "zips": 2}
@@ -66,7 +64,8 @@ _JOB_BYTES = 128 * 1024
 five halves is 160 KiB; ZIPS' one-line blocks go a dozen to a job."""
 
 _THREAD_PREFIX = "shipwake-exr"
-_POOL: ThreadPoolExecutor | None = None
+"""The blocks' own pool, apart from the compiled passes', so a frame's passes do not wait
+behind the writer's blocks."""
 _DEFLATE: Any = None  # the ctypes function, False where the library has none
 
 
@@ -169,7 +168,8 @@ def encode_many(images: Sequence[Image]) -> list[bytes]:
         jobs += [(raw, filtered, spans[i : i + per_job]) for i in range(0, len(spans), per_job)]
         head = _header_bytes(header, channels, compression)
         files.append((head, LINES_PER_BLOCK[compression], len(spans)))
-    blocks = iter([block for done in _in_pool(_deflate_blocks, jobs) for block in done])
+    deflated = in_parallel(_deflate_blocks, jobs, _THREAD_PREFIX, most_threads=None)
+    blocks = iter([block for done in deflated for block in done])
     return [_file(head, lines, [next(blocks) for _ in range(n)]) for head, lines, n in files]
 
 
@@ -217,17 +217,3 @@ def _file(header: bytes, lines: int, blocks: list[Block]) -> bytes:
         position += 8 + data.size
         framed += [struct.pack("<ii", i * lines, data.size), data]
     return b"".join([header, struct.pack(f"<{len(offsets)}Q", *offsets), *framed])
-
-
-def _in_pool(fn: Any, items: list[Any]) -> list[Any]:
-    """``[fn(x) for x in items]`` on a thread per core (in turn where there is one core, or
-    when called from one of those threads). Apart from the compiled passes' pool, so a frame's
-    passes do not wait behind the writer's blocks."""
-    global _POOL
-    cores = usable_cores()
-    nested = threading.current_thread().name.startswith(_THREAD_PREFIX)
-    if len(items) < 2 or cores < 2 or nested:
-        return [fn(x) for x in items]
-    if _POOL is None:
-        _POOL = ThreadPoolExecutor(cores, thread_name_prefix=_THREAD_PREFIX)
-    return list(_POOL.map(fn, items))

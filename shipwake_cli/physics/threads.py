@@ -20,8 +20,9 @@ import numpy as np
 T = TypeVar("T")
 R = TypeVar("R")
 
-_THREADS: ThreadPoolExecutor | None = None
-_THREAD_PREFIX = "shipwake-splat"
+_POOLS: dict[str, ThreadPoolExecutor] = {}
+SPLAT_PREFIX = "shipwake-splat"
+"""The compiled passes' pool (:func:`in_parallel`'s default)."""
 
 MOTION_SETS_PREFIX = "shipwake-motion-sets"
 """Threads that each compute whole sets of motion coefficients (a turning ship's frame
@@ -35,17 +36,24 @@ def usable_cores() -> int:
     return max(int(cores or 1), 1)
 
 
-def in_parallel(fn: Callable[[T], R], items: Sequence[T]) -> list[R]:
-    """``[fn(x) for x in items]`` on up to as many threads as this process has cores
-    (one after the other when called from one of those threads)."""
-    global _THREADS
+def in_parallel(
+    fn: Callable[[T], R],
+    items: Sequence[T],
+    pool: str = SPLAT_PREFIX,
+    most_threads: int | None = 4,
+) -> list[R]:
+    """``[fn(x) for x in items]`` on the threads of the pool named ``pool``: one per core,
+    at most ``most_threads`` (None: no cap); one after the other where there is one core,
+    or when called from one of that pool's threads. Pools of different names do not wait
+    behind each other."""
     cores = usable_cores()
-    nested = threading.current_thread().name.startswith(_THREAD_PREFIX)
+    nested = threading.current_thread().name.startswith(pool)
     if len(items) < 2 or cores < 2 or nested:
         return [fn(x) for x in items]
-    if _THREADS is None:
-        _THREADS = ThreadPoolExecutor(min(cores, 4), thread_name_prefix=_THREAD_PREFIX)
-    return list(_THREADS.map(fn, items))
+    if pool not in _POOLS:
+        threads = cores if most_threads is None else min(cores, most_threads)
+        _POOLS[pool] = ThreadPoolExecutor(threads, thread_name_prefix=pool)
+    return list(_POOLS[pool].map(fn, items))
 
 
 ROW_BLOCKS = 8

@@ -128,7 +128,7 @@ class LandingSurface:
         )
         width = c_hi - c_lo + 1
         size = (r_hi - r_lo + 1) * width
-        if n == 0 or not finite or size > 16 * 4 * n + 4096:  # as distinct_cells sorts
+        if n == 0 or not finite or _cheaper_sorted(size, 4 * n):  # as distinct_cells
             return self._sample_numpy(frame, x_m, y_m)
         marked = np.zeros(size, bool)
         kernels.mark_taps(r0, c0, g.ny, g.nx, r_lo, c_lo, width, marked)
@@ -156,6 +156,12 @@ class LandingSurface:
         return self._at_cells(frame, rows, cols)
 
 
+def _cheaper_sorted(window: int, cells: int) -> bool:
+    """Whether ``cells`` in a window of ``window`` cells are spread so far apart that
+    sorting them is cheaper than marking the window."""
+    return window > 16 * cells + 4096
+
+
 def distinct_cells(rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, ...]:
     """The distinct cells among (rows, cols) in row-major order, and where each input cell
     is among them: ``np.unique`` of the flat index, by marking a window around the cells
@@ -167,7 +173,7 @@ def distinct_cells(rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, ...]
     width = int(cols.max()) - c_lo + 1
     local = (rows - r_lo) * width + (cols - c_lo)
     size = (int(rows.max()) - r_lo + 1) * width
-    if size > 16 * len(rows) + 4096:  # cells spread far apart: sorting is cheaper
+    if _cheaper_sorted(size, len(rows)):
         ids, where = np.unique(local, return_inverse=True)
     else:
         marked = np.zeros(size, bool)
