@@ -16,6 +16,8 @@ from shipwake_cli.physics.ocean import (
     surface_normals,
 )
 from shipwake_cli.physics.ocean import spectra as spectra
+from shipwake_cli.physics.ocean.modehash import mode_gaussians
+from shipwake_cli.physics.ocean.tile import band_mask, directional_density
 
 G = 9.81
 BETA = 0.74
@@ -479,6 +481,41 @@ def test_seeding_is_stable_across_tile_cells():
         for name in ("height_m", "dx_m", "dy_m", "jxx", "jxy"):
             ref = getattr(c, name)
             np.testing.assert_allclose(getattr(f, name)[::4, ::4], ref, atol=2e-6 * np.ptp(ref))
+
+
+@pytest.mark.parametrize(
+    ("spectrum", "spreading", "depth"),
+    [
+        ("phillips", "donelan-banner", None),
+        ("pierson-moskowitz", "cos-2s", None),
+        ("jonswap", "donelan-banner", None),
+        ("jonswap", "mitsuyasu", None),
+        ("tma", "cos-2s", 12.0),
+    ],
+)
+def test_tile_built_in_blocks_is_the_whole_plane_definitions_bits(spectrum, spreading, depth):
+    """The tile's variances, amplitudes and half-plane spectra (row blocks on threads,
+    the opposite modes by reversal and roll) against the whole-plane numpy definition."""
+    params = OceanParams(
+        spectrum=spectrum, spreading=spreading, depth_m=depth, tile_size_m=180.0,
+        tile_cells=128, wind_direction_deg=33.0, seed=6,
+    )  # fmt: skip
+    tile, n, half = OceanTile(params), 128, 65
+    mx, my = mode_indices(n)
+    dk = 2.0 * np.pi / 180.0
+    density = directional_density(params, dk * mx, dk * my)
+    variance = np.where(band_mask(params, mx, my), density * dk * dk, 0.0)
+    xi_r, xi_i = mode_gaussians(params.seed, mx, my)
+    h0 = (xi_r + 1j * xi_i) * np.sqrt(0.25 * variance)
+    minus = np.conj(h0[(-my) % n, (-mx) % n][:, :half])
+    expected = {
+        "variance": (tile.mode_variance_m2, variance),
+        "h0": (tile.h0, h0),
+        "sum": (tile._sum, (h0[:, :half] + minus).astype(np.complex64)),
+        "diff": (tile._diff, (-1j * (h0[:, :half] - minus)).astype(np.complex64)),
+    }
+    for name, (got, want) in expected.items():
+        assert got.tobytes() == want.tobytes(), name
 
 
 def test_same_seed_same_bytes_and_other_seeds_another_sea():

@@ -200,6 +200,44 @@ def mode_indices(tile_cells: int) -> tuple[np.ndarray, np.ndarray]:
     return mx, my
 
 
+def negated_modes(values: np.ndarray) -> np.ndarray:
+    """``values`` at the opposite modes: ``out[iy, ix] = values[-iy % N, -ix % N]`` for an
+    (N, N) array in FFT order (a reversal and a roll: copies, no index arrays)."""
+    return np.roll(values[::-1, ::-1], 1, axis=(0, 1))
+
+
+def mode_variance(params: OceanParams, mx: np.ndarray, my: np.ndarray) -> np.ndarray:
+    """The variance each mode (mx, my) carries, m^2: ``F dk^2`` inside the band, else 0.
+
+    (N, N) float64, computed in row blocks on threads side by side: each mode's value is
+    its own (elementwise operations), so the same bits as one pass over the whole plane.
+    """
+    dk = 2.0 * np.pi / float(params.tile_size_m)
+    variance = np.empty(mx.shape)
+
+    def block(rows: tuple[int, int]) -> None:
+        part = slice(*rows)
+        x, y = mx[part], my[part]
+        density = directional_density(params, dk * x, dk * y)
+        variance[part] = np.where(band_mask(params, x, y), density * dk * dk, 0.0)
+
+    in_parallel(block, row_blocks(mx.shape[0]))
+    return variance
+
+
+def _amplitudes(xi_r: np.ndarray, xi_i: np.ndarray, variance: np.ndarray) -> np.ndarray:
+    """``h0 = (xi_r + i xi_i) sqrt(variance / 4)``, (N, N) complex128, in row blocks on
+    threads (elementwise: the same bits)."""
+    h0 = np.empty(variance.shape, np.complex128)
+
+    def block(rows: tuple[int, int]) -> None:
+        part = slice(*rows)
+        h0[part] = (xi_r[part] + 1j * xi_i[part]) * np.sqrt(0.25 * variance[part])
+
+    in_parallel(block, row_blocks(variance.shape[0]))
+    return h0
+
+
 def band_mask(params: OceanParams, mx: np.ndarray, my: np.ndarray) -> np.ndarray:
     """Modes the tile keeps: ``m_min <= |m| < m_max`` (see the module notes), bool."""
     n = params.tile_cells
@@ -361,12 +399,10 @@ class OceanTile:
             self.mode_variance_m2 = np.zeros((self.cells, self.cells))
             return
         mx, my = mode_indices(self.cells)
-        dk = 2.0 * np.pi / self.size_m
-        density = directional_density(params, dk * mx, dk * my)
-        variance = np.where(band_mask(params, mx, my), density * dk * dk, 0.0)
+        variance = mode_variance(params, mx, my)
         xi_r, xi_i = mode_gaussians(params.seed, mx, my)
         self.mode_variance_m2 = variance
-        self._prepare((xi_r + 1j * xi_i) * np.sqrt(0.25 * variance))
+        self._prepare(_amplitudes(xi_r, xi_i, variance))
 
     @classmethod
     def from_amplitudes(cls, params: OceanParams, h0: np.ndarray) -> OceanTile:
@@ -405,8 +441,7 @@ class OceanTile:
         n, half = self.cells, self.cells // 2 + 1
         self.h0 = h0
         mx, my = mode_indices(n)
-        minus = h0[(-my) % n, (-mx) % n]
-        h0p, h0m = h0[:, :half], np.conj(minus[:, :half])
+        h0p, h0m = h0[:, :half], np.conj(negated_modes(h0)[:, :half])
         self._sum = (h0p + h0m).astype(np.complex64)
         self._diff = (-1j * (h0p - h0m)).astype(np.complex64)
         dk = 2.0 * np.pi / self.size_m
